@@ -1,0 +1,27 @@
+# The estimation and planning core: Eigen and the standard library only.
+add_library(mapcomm_core
+  core/src/Abstraction.cpp
+  core/src/Agents.cpp
+  core/src/BitPacking.cpp
+  core/src/Codebook.cpp
+  core/src/Encoder.cpp
+  core/src/GridMap.cpp
+  core/src/InProcessRun.cpp
+  core/src/MapEstimator.cpp
+  core/src/PathPlanner.cpp
+  core/src/PathWeights.cpp
+  core/src/Quantizer.cpp
+  core/src/RunSummary.cpp
+  core/src/Scenario.cpp
+)
+target_include_directories(mapcomm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
+
+# Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
+add_library(mapcomm_io
+  io/src/MapImage.cpp
+  io/src/Results.cpp
+  io/src/ScenarioLoader.cpp
+)
+target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
+target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)

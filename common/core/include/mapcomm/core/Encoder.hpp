@@ -1,0 +1,35 @@
+#pragma once
+// The Sensor's encoder (the paper's equation 11): exhaustive search over the codebook.
+#include <vector>
+
+#include "mapcomm/core/Codebook.hpp"
+#include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/MapEstimator.hpp"
+
+namespace mapcomm {
+
+/// What the Sensor knows: x_tilde on the cells it has sensed (noise-free perception).
+struct SensedMap {
+  explicit SensedMap(const GridShape& grid)
+      : values(static_cast<std::size_t>(grid.cellCount()), 0.0), sensed(static_cast<std::size_t>(grid.cellCount()), 0) {}
+  std::vector<double> values;  // x_tilde (meaningful where sensed)
+  std::vector<char> sensed;
+  std::vector<int> cells;      // sensed cells, in order of first sensing
+  /// Marks `cell` sensed with value `value`; returns true if it was new.
+  bool sense(int cell, double value);
+};
+
+struct EncoderChoice {
+  int theta = -1;
+  std::vector<double> costs;  // J(theta) for every template, in codebook order
+};
+
+/// J(theta) = sum over sensed cells j of (w_j (x_tilde_j - x_hat_j(theta)))^2 + lambda * k(theta),
+/// x_hat(theta) the projected mean of `mirror` after the noise-free abstraction o = A^theta x_tilde
+/// with per-cell variance `variance` (V^S plus the quantisation variance); k(theta) counts the
+/// compressed cells actually sent at `centre` (in-map). Ties go to the lower template index.
+/// Preconditions: every cell of the window at `centre` is sensed; weights has N entries.
+EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, const std::vector<double>& weights,
+                                const Codebook& codebook, const Cell& centre, double variance, double lambdaPerCell);
+
+}  // namespace mapcomm

@@ -1,0 +1,99 @@
+#pragma once
+// The exact Kalman posterior over the whole grid (the paper's equations 4-5), kept in
+// information form so that no N x N matrix is ever stored.
+//
+// Model: prior x ~ N(mu0 * 1, I). Each measurement is either a direct reading of one cell
+// (o = x_j + v) or the mean of a set S of cells (o = (1/|S|) 1_S^T x + v), v ~ N(0, V).
+// The posterior information matrix is Lambda = D + U C U^T with D diagonal (prior plus all
+// direct readings), U's columns the indicator vectors 1_S of the non-singleton averages and
+// C = diag(1 / (|S|^2 V)). By Woodbury, Lambda^-1 = D^-1 - D^-1 U M^-1 U^T D^-1 with the
+// m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages). Memory grows with the
+// cells and averages that measurements touch; per-cell vectors are O(N).
+//
+// The Kalman form of the paper, applied measurement by measurement, gives the same posterior
+// (tests/DecoderTest.cpp checks this against a dense reference to 1e-9).
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <unordered_map>
+#include <vector>
+
+#include "mapcomm/core/GridMap.hpp"
+
+namespace mapcomm {
+
+class MapEstimator {
+ public:
+  /// Prior mean mu0 for every cell, prior variance 1, no cross-covariance.
+  MapEstimator(GridShape grid, double priorMean);
+
+  /// `count` independent readings of cell `cell`, each with value `value` and noise variance
+  /// `variance` (> 0). Equivalent to `count` sequential Kalman updates with the same reading.
+  void addDirect(int cell, double value, double variance, int count = 1);
+
+  /// One reading of the mean of `cells` (distinct linear indices on the map, not empty) with
+  /// noise variance `variance` (> 0). A single cell is a direct reading.
+  void addAverage(const std::vector<int>& cells, double value, double variance);
+
+  /// Posterior mean x_hat' (unprojected, carried forward by the filter). Solves if needed.
+  const std::vector<double>& mean();
+  /// Projection of the mean onto [0, 1] (the paper's equation 6): the output estimate x_hat.
+  std::vector<double> projectedMean();
+
+  /// Posterior covariance block Sigma[cells, cells]. Precondition: `cells` are distinct.
+  Eigen::MatrixXd covarianceBlock(const std::vector<int>& cells);
+
+  /// Sparse product Sigma * delta, where delta is non-zero only on `cells` (distinct; values `delta`).
+  /// Returns the cells where the product may be non-zero (`cells` first, then the other cells
+  /// that averages touch) and the product's values there.
+  struct SparseVector {
+    std::vector<int> cells;
+    std::vector<double> values;
+  };
+  SparseVector covarianceTimes(const std::vector<int>& cells, const Eigen::VectorXd& delta);
+
+  const GridShape& grid() const { return grid_; }
+  double priorMean() const { return priorMean_; }
+  int averageCount() const { return static_cast<int>(columns_.size()); }
+  /// Cells that any measurement has touched.
+  int touchedCellCount() const { return static_cast<int>(touched_.size()); }
+  bool isTouched(int cell) const { return touchedFlag_[static_cast<std::size_t>(cell)] != 0; }
+
+ private:
+  struct Column {
+    std::vector<int> cells;
+    double inverseWeight;  // C^-1 = |S|^2 V
+  };
+  void touch(int cell);
+  void factorise();
+  void solve();
+  double& mEntry(int p, int q);  // upper triangle, p <= q
+
+  GridShape grid_;
+  double priorMean_;
+  std::vector<double> precision_;    // D, diagonal of the information from prior and direct readings
+  std::vector<double> information_;  // eta, the information vector
+  std::vector<double> mean_;         // x_hat'
+  std::vector<char> touchedFlag_;
+  std::vector<int> touched_;
+  std::vector<int> changedDirect_;   // cells whose D or eta changed since the last solve
+  std::vector<Column> columns_;
+  std::unordered_map<int, std::vector<int>> columnsOfCell_;
+  std::vector<int> supportCells_;    // cells in some column, in order of first use
+  std::vector<std::unordered_map<int, double>> mUpper_;  // M, upper triangle by row
+  // The factorisation of M, a cache: a copied estimator refactorises on first use.
+  struct Factor {
+    Factor() = default;
+    Factor(const Factor&) {}
+    Factor& operator=(const Factor&) {
+      valid = false;
+      return *this;
+    }
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+    bool valid = false;
+  };
+  Factor factor_;
+  bool factorDirty_ = false;
+  bool meanDirty_ = false;
+};
+
+}  // namespace mapcomm

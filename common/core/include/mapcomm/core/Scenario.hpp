@@ -1,0 +1,85 @@
+#pragma once
+// A scenario: everything both robots must agree on. Parsed from YAML by mapcomm::io
+// (common/io/ScenarioLoader); validated here, once, against the map and the codebook.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapcomm/core/Codebook.hpp"
+#include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/PathPlanner.hpp"
+
+namespace mapcomm {
+
+/// U: no Sensor; AS: abstraction selection; FI: the Sensor sends its window at full resolution.
+enum class Framework { Uninformed, AbstractionSelection, FullInformation };
+Framework parseFramework(const std::string& text);  // "u", "as", "fi" (any case)
+std::string toString(Framework framework);          // "u", "as", "fi"
+
+/// The Sensor's known boustrophedon ("lawnmower") path: lanes of `laneLength` cells along
+/// `laneDirection`, joined by `laneSpacing` cells along `shiftDirection`. One cell per step.
+struct LawnmowerPath {
+  std::string laneDirection = "east";    // east (col+), west (col-), south (row+), north (row-)
+  std::string shiftDirection = "south";  // perpendicular to laneDirection
+  int laneLength = 60;                   // cells per lane, >= 1
+  int laneSpacing = 15;                  // cells between lanes, >= 1
+};
+
+/// Positions p^S_0 .. p^S_{count-1} of the path from `start` (may leave the map: validate).
+std::vector<Cell> lawnmowerPositions(const Cell& start, const LawnmowerPath& path, int count);
+
+struct ActorParams {
+  Cell start;
+  Cell goal;
+  WindowShape window{11, 11};
+  double noiseVariance = 1e-3;  // V^A per cell, > 0
+  int maxSteps = 0;             // 0: 4 * (rows + cols)
+  bool goalMoves = false;       // random walk of the target on even steps (Scenario 2)
+};
+
+struct SensorParams {
+  Cell start;
+  WindowShape window{15, 15};  // must equal the codebook's window
+  int horizon = 180;           // T^S: the Sensor sends at steps 0 .. horizon-1
+  LawnmowerPath path;
+};
+
+struct ChannelParams {
+  double noiseVariance = 1e-4;  // V^S per compressed cell, > 0
+  double timeoutSeconds = 2.0;  // how long the Actor waits for an abstraction
+};
+
+struct EncoderParams {
+  double sigma = 20.0;          // path-weight width, cells
+  double lambdaPerCell = 0.02;  // lambda(theta) = lambdaPerCell * k
+};
+
+struct BitParams {
+  int value = 12;  // n_m
+  int index = 4;   // n_a
+};
+
+struct Scenario {
+  std::string name;
+  std::string sourceFile;    // for error messages
+  std::string mapFile;       // resolved path
+  std::string templatesFile; // resolved path
+  ActorParams actor;
+  SensorParams sensor;
+  ChannelParams channel;
+  PlannerParams planner;
+  double priorMean = 0.2;    // x_hat_0, prior variance 1
+  EncoderParams encoder;
+  BitParams bits;
+  std::string decoder = "kalman";  // "kalman" or "qp" (the predecessor's decoder, noise-free only)
+
+  int maxSteps(const GridShape& grid) const {
+    return actor.maxSteps > 0 ? actor.maxSteps : 4 * (grid.rows + grid.cols);
+  }
+};
+
+/// Validates the scenario against its map and codebook; throws std::invalid_argument naming the
+/// file, the key and the allowed range.
+void validateScenario(const Scenario& scenario, const GridMap& map, const Codebook& codebook);
+
+}  // namespace mapcomm

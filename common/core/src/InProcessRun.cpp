@@ -1,0 +1,34 @@
+#include "mapcomm/core/InProcessRun.hpp"
+
+#include <memory>
+
+namespace mapcomm {
+
+InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
+                             Framework framework, std::uint64_t seed) {
+  ActorAgent actor(scenario, truth, &codebook, framework, seed);
+  std::unique_ptr<SensorAgent> sensor;
+  if (framework != Framework::Uninformed) sensor = std::make_unique<SensorAgent>(scenario, truth, codebook, framework, seed);
+  InProcessResult result;
+  while (!actor.done()) {
+    const PlanPacket plan = actor.beginStep();
+    double encoderMs = 0.0;
+    if (sensor && plan.step < static_cast<std::uint32_t>(sensor->horizon())) {
+      if (auto problem = sensor->checkPlan(plan, plan.step)) throw std::logic_error("in-process plan rejected: " + problem->reason);
+      const AbstractionPacket packet = sensor->respond(plan);
+      encoderMs = sensor->lastEncoderMs();
+      if (auto problem = actor.applyAbstraction(packet))
+        throw std::logic_error("in-process abstraction rejected: " + problem->reason);
+      result.sensorPositions.push_back(packet.sensorPosition);
+    }
+    StepRecord record = actor.endStep();
+    record.encoderMs = encoderMs;
+    result.steps.push_back(record);
+  }
+  result.summary = summarise(result.steps, toString(framework), seed, actor.reachedGoal(), actor.accumulatedCost());
+  result.finalEstimate = actor.estimator().projectedMean();
+  result.actorTraversed = actor.traversed();
+  return result;
+}
+
+}  // namespace mapcomm

@@ -1,0 +1,47 @@
+#include "mapcomm/core/RunSummary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapcomm {
+
+Percentiles percentiles(std::vector<double> samples) {
+  Percentiles out;
+  if (samples.empty()) return out;
+  std::sort(samples.begin(), samples.end());
+  auto rank = [&](double q) {
+    const std::size_t index = static_cast<std::size_t>(std::ceil(q * samples.size()));
+    return samples[std::min(samples.size() - 1, index == 0 ? 0 : index - 1)];
+  };
+  out.p50 = rank(0.50);
+  out.p99 = rank(0.99);
+  return out;
+}
+
+RunSummary summarise(const std::vector<StepRecord>& steps, const std::string& framework, std::uint64_t seed,
+                     bool reachedGoal, double accumulatedCost) {
+  RunSummary summary;
+  summary.framework = framework;
+  summary.seed = seed;
+  summary.steps = static_cast<int>(steps.size());
+  summary.reachedGoal = reachedGoal;
+  summary.accumulatedCost = accumulatedCost;
+  std::vector<double> decoder, encoder, planner;
+  for (const StepRecord& s : steps) {
+    summary.bitsTotal += s.bits;
+    summary.packedBytesTotal += static_cast<long long>(s.payloadBytes);
+    summary.payloadBytesTotal += static_cast<long long>(s.serializedBytes);
+    if (s.informed) {
+      ++summary.messages;
+      encoder.push_back(s.encoderMs);
+    }
+    decoder.push_back(s.decoderMs);
+    planner.push_back(s.plannerMs);
+  }
+  summary.decoderMs = percentiles(decoder);
+  summary.encoderMs = percentiles(encoder);
+  summary.plannerMs = percentiles(planner);
+  return summary;
+}
+
+}  // namespace mapcomm

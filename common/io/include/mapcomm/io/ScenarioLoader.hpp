@@ -1,0 +1,31 @@
+#pragma once
+// Scenario files: YAML parsed into mapcomm::Scenario, with --set overrides, then validated once.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapcomm/core/Codebook.hpp"
+#include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/Scenario.hpp"
+
+namespace mapcomm::io {
+
+struct LoadedScenario {
+  Scenario scenario;
+  GridMap map;
+  Codebook codebook;
+  /// FNV-1a 64 of the effective scenario (after overrides), the map's values and the codebook
+  /// text: both robots compare it in the session handshake.
+  std::uint64_t hash = 0;
+};
+
+/// Loads `path`, applies `overrides` ("dotted.key=value", value in YAML syntax, e.g.
+/// "actor.start=[3, 4]"), resolves map.file and templates relative to the scenario's folder,
+/// loads the map and codebook and validates everything. Unknown keys, bad types and out-of-range
+/// values throw std::invalid_argument naming the file and key.
+LoadedScenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The keys a scenario may contain (dotted), for messages and documentation.
+const std::vector<std::string>& scenarioKeys();
+
+}  // namespace mapcomm::io

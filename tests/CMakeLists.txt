@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests of the core and the file adapters (no DDS).
+file(GLOB MAPCOMM_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*Test.cpp)
+add_executable(mapcomm_core_tests ${MAPCOMM_CORE_TESTS})
+target_include_directories(mapcomm_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mapcomm_core_tests PRIVATE mapcomm_core mapcomm_io GTest::gtest_main)
+target_compile_definitions(mapcomm_core_tests PRIVATE MAPCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(mapcomm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+foreach(suite transport prepare_map integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()

@@ -1,0 +1,127 @@
+// The information-form decoder against the dense Kalman reference (the paper's equation 5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "DenseKalman.hpp"
+#include "TestWorlds.hpp"
+#include "mapcomm/core/MapEstimator.hpp"
+
+namespace mapcomm {
+namespace {
+
+struct Case {
+  int rows, cols, directs, averages, maxAverageSize;
+};
+
+// Up to `size` random cells near a random centre (fewer where the edge clips), so averages
+// overlap and chain like the Sensor's windows. Always at least one cell.
+std::vector<int> randomCells(std::mt19937_64& rng, const GridShape& grid, int size) {
+  std::uniform_int_distribution<int> row(0, grid.rows - 1), col(0, grid.cols - 1), offset(-4, 4);
+  const Cell centre{row(rng), col(rng)};
+  std::set<int> cells;
+  for (int attempt = 0; attempt < 50 * size && static_cast<int>(cells.size()) < size; ++attempt) {
+    const Cell c{centre.row + offset(rng), centre.col + offset(rng)};
+    if (grid.contains(c)) cells.insert(grid.index(c));
+  }
+  if (cells.empty()) cells.insert(grid.index(centre));
+  return {cells.begin(), cells.end()};
+}
+
+void checkAgainstDense(const Case& tc, std::uint64_t seed) {
+  SCOPED_TRACE(testing::seedMessage(seed));
+  std::mt19937_64 rng(seed);
+  const GridShape grid{tc.rows, tc.cols};
+  const double prior = 0.2;
+  MapEstimator fast(grid, prior);
+  testing::DenseKalman dense(grid.cellCount(), prior);
+  std::uniform_real_distribution<double> value(-0.2, 1.2), logVariance(-6.0, -1.0);
+  std::uniform_int_distribution<int> size(2, tc.maxAverageSize), kind(0, tc.directs + tc.averages - 1);
+  std::uniform_int_distribution<int> anyCell(0, grid.cellCount() - 1);
+  int directs = tc.directs, averages = tc.averages;
+  while (directs + averages > 0) {
+    const double variance = std::pow(10.0, logVariance(rng));
+    const bool direct = averages == 0 || (directs > 0 && kind(rng) < directs);
+    if (direct) {
+      const int cell = anyCell(rng);
+      const double v = value(rng);
+      fast.addDirect(cell, v, variance);
+      dense.update({cell}, v, variance);
+      --directs;
+    } else {
+      const std::vector<int> cells = randomCells(rng, grid, std::min(size(rng), grid.cellCount()));
+      const double v = value(rng);
+      fast.addAverage(cells, v, variance);
+      dense.update(cells, v, variance);
+      --averages;
+    }
+    if ((directs + averages) % 7 == 0) {  // interleave solves with updates, as the decoder does
+      const std::vector<double>& mean = fast.mean();
+      for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(mean[static_cast<std::size_t>(j)], dense.mean()[j], 1e-9) << "cell " << j;
+    }
+  }
+  const std::vector<double>& mean = fast.mean();
+  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(mean[static_cast<std::size_t>(j)], dense.mean()[j], 1e-9) << "cell " << j;
+  // Variances of touched cells, and a covariance block mixing touched and untouched cells.
+  std::vector<int> touched;
+  for (int j = 0; j < grid.cellCount(); ++j)
+    if (fast.isTouched(j)) touched.push_back(j);
+  std::shuffle(touched.begin(), touched.end(), rng);
+  touched.resize(std::min<std::size_t>(touched.size(), 60));
+  const int extra = anyCell(rng);  // possibly untouched
+  if (std::find(touched.begin(), touched.end(), extra) == touched.end()) touched.push_back(extra);
+  const Eigen::MatrixXd block = fast.covarianceBlock(touched);
+  for (std::size_t a = 0; a < touched.size(); ++a)
+    for (std::size_t b = 0; b < touched.size(); ++b)
+      ASSERT_NEAR(block(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)), dense.covariance()(touched[a], touched[b]), 1e-9);
+  // Sigma * delta on a few cells.
+  Eigen::VectorXd delta = Eigen::VectorXd::Random(static_cast<Eigen::Index>(touched.size()));
+  const MapEstimator::SparseVector product = fast.covarianceTimes(touched, delta);
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(grid.cellCount());
+  for (std::size_t a = 0; a < touched.size(); ++a) full[touched[a]] += delta[static_cast<Eigen::Index>(a)];
+  const Eigen::VectorXd expected = dense.covariance() * full;
+  Eigen::VectorXd got = Eigen::VectorXd::Zero(grid.cellCount());
+  for (std::size_t i = 0; i < product.cells.size(); ++i) got[product.cells[i]] += product.values[i];
+  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(got[j], expected[j], 1e-9) << "cell " << j;
+}
+
+TEST(DecoderTest, MatchesDenseKalmanOnSmallMaps) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) checkAgainstDense(Case{8, 8, 40, 25, 12}, seed);
+}
+
+TEST(DecoderTest, MatchesDenseKalmanOnMediumMaps) {
+  for (std::uint64_t seed = 100; seed < 106; ++seed) checkAgainstDense(Case{24, 24, 200, 80, 40}, seed);
+}
+
+TEST(DecoderTest, MatchesDenseKalmanOn64x64) {
+  checkAgainstDense(Case{64, 64, 150, 60, 60}, 4242);
+}
+
+TEST(DecoderTest, UntouchedCellsKeepThePrior) {
+  MapEstimator fast(GridShape{16, 16}, 0.3);
+  fast.addAverage({0, 1, 2, 17}, 0.9, 1e-3);
+  fast.addDirect(5, 0.1, 1e-3);
+  const std::vector<double>& mean = fast.mean();
+  EXPECT_DOUBLE_EQ(mean[200], 0.3);
+  EXPECT_NE(mean[0], 0.3);
+  EXPECT_EQ(fast.touchedCellCount(), 5);
+  EXPECT_DOUBLE_EQ(fast.covarianceBlock({200})(0, 0), 1.0);
+}
+
+TEST(DecoderTest, ProjectionClampsOutputButNotTheCarriedMean) {
+  MapEstimator fast(GridShape{4, 4}, 0.5);
+  fast.addDirect(3, 1.4, 1e-6);
+  EXPECT_GT(fast.mean()[3], 1.0);
+  EXPECT_DOUBLE_EQ(fast.projectedMean()[3], 1.0);
+}
+
+TEST(DecoderTest, RejectsNonPositiveVariance) {
+  MapEstimator fast(GridShape{4, 4}, 0.5);
+  EXPECT_THROW(fast.addDirect(1, 0.5, 0.0), std::invalid_argument);
+  EXPECT_THROW(fast.addAverage({1, 2}, 0.5, -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mapcomm

@@ -1,0 +1,115 @@
+// The planner against brute force (Bellman-Ford) on small random grids; path weights against
+// the direct formula.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+#include "TestWorlds.hpp"
+#include "mapcomm/core/PathPlanner.hpp"
+#include "mapcomm/core/PathWeights.hpp"
+
+namespace mapcomm {
+namespace {
+
+double bruteForceCost(const GridShape& grid, const std::vector<double>& estimate, const PlannerParams& params, int source,
+                      int target) {
+  const int n = grid.cellCount();
+  std::vector<double> best(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  best[static_cast<std::size_t>(source)] = 0.0;
+  for (int round = 0; round < n; ++round) {
+    bool changed = false;
+    for (int u = 0; u < n; ++u) {
+      if (best[static_cast<std::size_t>(u)] == std::numeric_limits<double>::infinity()) continue;
+      const Cell c = grid.cellAt(u);
+      const Cell next[4] = {{c.row - 1, c.col}, {c.row + 1, c.col}, {c.row, c.col - 1}, {c.row, c.col + 1}};
+      for (const Cell& v : next) {
+        if (!grid.contains(v)) continue;
+        const int vi = grid.index(v);
+        const double candidate = best[static_cast<std::size_t>(u)] + cellCost(estimate[static_cast<std::size_t>(vi)], params, n);
+        if (candidate < best[static_cast<std::size_t>(vi)] - 1e-15) {
+          best[static_cast<std::size_t>(vi)] = candidate;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) break;
+  }
+  return best[static_cast<std::size_t>(target)];
+}
+
+TEST(PlannerTest, CostEqualsBruteForceOnRandomGrids) {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE(testing::seedMessage(seed));
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<int> size(2, 9);
+    const GridShape grid{size(rng), size(rng)};
+    std::uniform_real_distribution<double> value(0.0, 1.0);
+    std::vector<double> estimate(static_cast<std::size_t>(grid.cellCount()));
+    for (double& v : estimate) v = value(rng);
+    const PlannerParams params{0.5, 0.025};
+    std::uniform_int_distribution<int> cell(0, grid.cellCount() - 1);
+    const int s = cell(rng), g = cell(rng);
+    PathPlanner planner(grid, params);
+    const PlanResult result = planner.plan(estimate, grid.cellAt(s), grid.cellAt(g));
+    ASSERT_EQ(result.status, PlanStatus::Found);
+    EXPECT_NEAR(result.cost, bruteForceCost(grid, estimate, params, s, g), 1e-9);
+    // The path is 4-connected from start to goal and its cost is the reported one.
+    ASSERT_FALSE(result.path.empty());
+    EXPECT_EQ(result.path.front(), s);
+    EXPECT_EQ(result.path.back(), g);
+    double sum = 0.0;
+    for (std::size_t i = 1; i < result.path.size(); ++i) {
+      const Cell a = grid.cellAt(result.path[i - 1]), b = grid.cellAt(result.path[i]);
+      EXPECT_EQ(std::abs(a.row - b.row) + std::abs(a.col - b.col), 1);
+      sum += cellCost(estimate[static_cast<std::size_t>(result.path[i])], params, grid.cellCount());
+    }
+    EXPECT_NEAR(sum, result.cost, 1e-9);
+    // Deterministic: the same call gives the same path.
+    EXPECT_EQ(planner.plan(estimate, grid.cellAt(s), grid.cellAt(g)).path, result.path);
+  }
+}
+
+TEST(PlannerTest, AvoidsCellsAboveEpsilonWhenADetourExists) {
+  // A wall of 1.0 with a gap at the bottom row: the path goes through the gap.
+  const GridShape grid{5, 5};
+  std::vector<double> estimate(25, 0.1);
+  for (int r = 0; r < 4; ++r) estimate[static_cast<std::size_t>(r * 5 + 2)] = 1.0;
+  PathPlanner planner(grid, PlannerParams{0.5, 0.025});
+  const PlanResult result = planner.plan(estimate, Cell{0, 0}, Cell{0, 4});
+  for (int j : result.path) EXPECT_LE(estimate[static_cast<std::size_t>(j)], 0.5);
+  EXPECT_EQ(result.path.size(), 13u);  // down 4, across 4, up 4, plus the start
+}
+
+TEST(PlannerTest, StartEqualsGoalAndOffMapInput) {
+  const GridShape grid{3, 3};
+  PathPlanner planner(grid, PlannerParams{});
+  const std::vector<double> estimate(9, 0.1);
+  const PlanResult here = planner.plan(estimate, Cell{1, 1}, Cell{1, 1});
+  EXPECT_EQ(here.status, PlanStatus::Found);
+  EXPECT_EQ(here.path.size(), 1u);
+  EXPECT_THROW(planner.plan(estimate, Cell{3, 0}, Cell{1, 1}), std::out_of_range);
+}
+
+TEST(PathWeightsTest, DistanceTransformEqualsTheDirectFormula) {
+  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    SCOPED_TRACE(testing::seedMessage(seed));
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<int> size(1, 40);
+    const GridShape grid{size(rng), size(rng)};
+    std::uniform_int_distribution<int> cell(0, grid.cellCount() - 1), count(1, 12);
+    std::vector<int> path;
+    for (int i = count(rng); i > 0; --i) path.push_back(cell(rng));
+    std::uniform_real_distribution<double> sigma(0.5, 25.0);
+    const double s = sigma(rng);
+    const std::vector<double> fast = pathWeights(grid, path, s);
+    const std::vector<double> direct = pathWeightsDirect(grid, path, s);
+    for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast[static_cast<std::size_t>(j)], direct[static_cast<std::size_t>(j)], 1e-12);
+    for (int j : path) EXPECT_DOUBLE_EQ(fast[static_cast<std::size_t>(j)], 1.0);
+  }
+  EXPECT_EQ(pathWeights(GridShape{3, 3}, {}, 2.0), std::vector<double>(9, 0.0));
+  EXPECT_THROW(pathWeights(GridShape{3, 3}, {1}, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mapcomm
