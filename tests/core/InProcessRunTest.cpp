@@ -1,0 +1,126 @@
+// The frameworks' step loop on a small scenario: it reaches the goal, is reproducible, and the
+// Sensor's messages obey the bit arithmetic.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "TinyScenario.hpp"
+#include "mapcomm/core/BitPacking.hpp"
+#include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+
+namespace mapcomm {
+namespace {
+
+class InProcessRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() / ("mapcomm-inprocess-" + std::to_string(::getpid()));
+    loaded_ = std::make_unique<io::LoadedScenario>(io::loadScenario(testing::writeTinyScenario(folder_)));
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  InProcessResult run(Framework f, std::uint64_t seed) {
+    return runInProcess(loaded_->scenario, loaded_->map, loaded_->codebook, f, seed);
+  }
+  std::filesystem::path folder_;
+  std::unique_ptr<io::LoadedScenario> loaded_;
+};
+
+TEST_F(InProcessRunTest, EveryFrameworkReachesTheGoal) {
+  for (Framework f : {Framework::Uninformed, Framework::AbstractionSelection, Framework::FullInformation}) {
+    const InProcessResult r = run(f, 7);
+    EXPECT_TRUE(r.summary.reachedGoal) << toString(f);
+    EXPECT_GT(r.summary.accumulatedCost, 0.0);
+    EXPECT_EQ(r.actorTraversed.size(), static_cast<std::size_t>(r.summary.steps));
+  }
+}
+
+TEST_F(InProcessRunTest, SameSeedSameRunDifferentSeedDifferentNoise) {
+  const InProcessResult a = run(Framework::AbstractionSelection, 11);
+  const InProcessResult b = run(Framework::AbstractionSelection, 11);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].theta, b.steps[i].theta);
+    EXPECT_EQ(a.steps[i].actorPosition, b.steps[i].actorPosition);
+  }
+  EXPECT_EQ(a.finalEstimate, b.finalEstimate);
+  const InProcessResult c = run(Framework::AbstractionSelection, 12);
+  EXPECT_NE(a.finalEstimate, c.finalEstimate);
+}
+
+TEST_F(InProcessRunTest, BitsFollowTheTemplatesAndAsSendsFarLessThanFi) {
+  const InProcessResult as = run(Framework::AbstractionSelection, 3);
+  const InProcessResult fi = run(Framework::FullInformation, 3);
+  const Scenario& s = loaded_->scenario;
+  const int messages = std::min(s.sensor.horizon, fi.summary.steps);
+  EXPECT_EQ(fi.summary.messages, messages);
+  long long fiBits = 0;
+  for (const StepRecord& step : fi.steps) {
+    if (!step.informed) continue;
+    EXPECT_EQ(step.theta, loaded_->codebook.fullResolutionIndex());
+    EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value);  // no index bits in FI
+    EXPECT_EQ(step.payloadBytes, bytesForBits(step.bits));
+    fiBits += step.bits;
+  }
+  EXPECT_EQ(fi.summary.bitsTotal, fiBits);
+  for (const StepRecord& step : as.steps) {
+    if (!step.informed) continue;
+    EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value + s.bits.index);
+    EXPECT_EQ(step.payloadBytes, bytesForBits(step.bits));
+  }
+  EXPECT_LT(as.summary.bitsTotal, fi.summary.bitsTotal / 4);
+}
+
+TEST_F(InProcessRunTest, SensorInformationLowersTheCost) {
+  // The wall and the block are unknown to the uninformed rover; the Sensor sees them.
+  const double u = run(Framework::Uninformed, 5).summary.accumulatedCost;
+  const double fi = run(Framework::FullInformation, 5).summary.accumulatedCost;
+  const double as = run(Framework::AbstractionSelection, 5).summary.accumulatedCost;
+  EXPECT_LE(fi, u);
+  EXPECT_LE(as, u);
+}
+
+TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimate) {
+  const auto folder = std::filesystem::temp_directory_path() / ("mapcomm-packets-" + std::to_string(::getpid()));
+  const io::LoadedScenario loaded = io::loadScenario(testing::writeTinyScenario(folder));
+  std::filesystem::remove_all(folder);
+  ActorAgent actor(loaded.scenario, loaded.map, &loaded.codebook, Framework::AbstractionSelection, 1);
+  SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  const PlanPacket plan = actor.beginStep();
+  const AbstractionPacket good = sensor.respond(plan);
+  const std::vector<double> before = actor.estimator().mean();
+
+  AbstractionPacket shortPayload = good;
+  shortPayload.payload.pop_back();
+  AbstractionPacket offMap = good;
+  offMap.sensorPosition = Cell{-1, 3};
+  AbstractionPacket wrongStep = good;
+  wrongStep.step = 5;
+  for (const AbstractionPacket* p : {&shortPayload, &offMap, &wrongStep}) {
+    EXPECT_TRUE(actor.applyAbstraction(*p).has_value());
+    EXPECT_EQ(actor.estimator().mean(), before);
+  }
+  EXPECT_FALSE(actor.applyAbstraction(good).has_value());
+  const auto duplicate = actor.applyAbstraction(good);
+  ASSERT_TRUE(duplicate.has_value());
+  EXPECT_NE(duplicate->reason.find("duplicate"), std::string::npos);
+
+  // Template index out of range: a 2-template codebook where 4 index bits could say 0..15.
+  auto filled = [](char label) {
+    std::string grid;
+    for (int r = 0; r < 15; ++r) grid += std::string(15, label) + "\n";
+    return grid;
+  };
+  const Codebook small = Codebook::parse("window 15 15\ntemplate a\n" + filled('#') + "template b\n" + filled('a'), "two");
+  DecodedAbstraction decoded;
+  AbstractionPacket outOfRange = good;
+  outOfRange.payload.assign(bytesForBits(4 + 12), 0);
+  outOfRange.payload[0] = 0x50;  // theta = 5
+  const auto rejection = decodeAbstraction(outOfRange, loaded.map.shape(), small, Framework::AbstractionSelection,
+                                           loaded.scenario.bits, decoded);
+  ASSERT_TRUE(rejection.has_value());
+  EXPECT_NE(rejection->reason.find("out of range"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mapcomm

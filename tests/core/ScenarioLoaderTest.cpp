@@ -1,0 +1,62 @@
+// Scenario files: overrides, unknown keys and out-of-range values name the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "TinyScenario.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+
+namespace mapcomm {
+namespace {
+
+class ScenarioLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() / ("mapcomm-loader-" + std::to_string(::getpid()));
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  std::string errorOf(const std::string& extra, const std::vector<std::string>& overrides = {}) {
+    try {
+      io::loadScenario(testing::writeTinyScenario(folder_, extra), overrides);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  std::filesystem::path folder_;
+};
+
+TEST_F(ScenarioLoaderTest, LoadsAndAppliesOverrides) {
+  const std::string path = testing::writeTinyScenario(folder_);
+  const io::LoadedScenario a = io::loadScenario(path);
+  EXPECT_EQ(a.scenario.actor.start, (Cell{30, 4}));
+  EXPECT_EQ(a.map.shape().rows, 40);
+  EXPECT_EQ(a.codebook.size(), 16);
+  const io::LoadedScenario b = io::loadScenario(path, {"actor.noise_variance=1e-5", "actor.start=[31, 5]"});
+  EXPECT_DOUBLE_EQ(b.scenario.actor.noiseVariance, 1e-5);
+  EXPECT_EQ(b.scenario.actor.start, (Cell{31, 5}));
+  EXPECT_NE(a.hash, b.hash);
+  EXPECT_EQ(a.hash, io::loadScenario(path).hash);
+}
+
+TEST_F(ScenarioLoaderTest, BadInputNamesTheKey) {
+  EXPECT_NE(errorOf("colour: red\n").find("unknown key 'colour'"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.speed=3"}).find("unknown scenario key 'actor.speed'"), std::string::npos);
+  EXPECT_NE(errorOf("", {"planner.epsilon=0.2"}).find("planner.epsilon"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.noise_variance=0"}).find("actor.noise_variance must be positive"), std::string::npos);
+  EXPECT_NE(errorOf("", {"channel.noise_variance=-1"}).find("channel.noise_variance"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.start=[40, 0]"}).find("actor.start [40, 0] is off the map"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.goal=[10, 21]"}).find("actor.goal [10, 21] is impassable"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.window=[41, 41]"}).find("larger than the map"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.window=[4, 4]"}).find("odd"), std::string::npos);
+  EXPECT_NE(errorOf("", {"sensor.window=[7, 7]"}).find("codebook"), std::string::npos);
+  EXPECT_NE(errorOf("", {"sensor.horizon=400"}).find("sensor.path leaves the map"), std::string::npos);
+  EXPECT_NE(errorOf("", {"actor.start=3"}).find("actor.start must be a pair"), std::string::npos);
+  EXPECT_NE(errorOf("", {"map.file=missing.png"}).find("missing.png: map file does not exist"), std::string::npos);
+  EXPECT_NE(errorOf("", {"templates=/nonexistent.txt"}).find("/nonexistent.txt"), std::string::npos);
+  EXPECT_NE(errorOf("", {"bits.index=3"}).find("2^bits.index"), std::string::npos);
+  EXPECT_NE(errorOf("", {"noequals"}).find("key=value"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mapcomm
