@@ -22,7 +22,7 @@ find_package(fastrtps REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 add_subdirectory(common)
-foreach(part idl transport actor sensor tools)
+foreach(part idl transport app actor sensor tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)  # TODO(lead): drop the guard once all exist
     add_subdirectory(${part})
   endif()

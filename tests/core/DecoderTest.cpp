@@ -77,14 +77,15 @@ void checkAgainstDense(const Case& tc, std::uint64_t seed) {
     for (std::size_t b = 0; b < touched.size(); ++b)
       ASSERT_NEAR(block(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)), dense.covariance()(touched[a], touched[b]), 1e-9);
   // Sigma * delta on a few cells.
-  Eigen::VectorXd delta = Eigen::VectorXd::Random(static_cast<Eigen::Index>(touched.size()));
-  const MapEstimator::SparseVector product = fast.covarianceTimes(touched, delta);
-  Eigen::VectorXd full = Eigen::VectorXd::Zero(grid.cellCount());
-  for (std::size_t a = 0; a < touched.size(); ++a) full[touched[a]] += delta[static_cast<Eigen::Index>(a)];
-  const Eigen::VectorXd expected = dense.covariance() * full;
-  Eigen::VectorXd got = Eigen::VectorXd::Zero(grid.cellCount());
-  for (std::size_t i = 0; i < product.cells.size(); ++i) got[product.cells[i]] += product.values[i];
-  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(got[j], expected[j], 1e-9) << "cell " << j;
+  const Eigen::MatrixXd delta = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(touched.size()), 3);
+  const MapEstimator::SparseRows product = fast.covarianceTimes(touched, delta);
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
+  for (std::size_t a = 0; a < touched.size(); ++a) full.row(touched[a]) += delta.row(static_cast<Eigen::Index>(a));
+  const Eigen::MatrixXd expected = dense.covariance() * full;
+  Eigen::MatrixXd got = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
+  for (std::size_t i = 0; i < product.cells.size(); ++i) got.row(product.cells[i]) += product.values.row(static_cast<Eigen::Index>(i));
+  for (int j = 0; j < grid.cellCount(); ++j)
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(got(j, c), expected(j, c), 1e-9) << "cell " << j;
 }
 
 TEST(DecoderTest, MatchesDenseKalmanOnSmallMaps) {

@@ -88,7 +88,7 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
   const PlanPacket plan = actor.beginStep();
   const AbstractionPacket good = sensor.respond(plan);
-  const std::vector<double> before = actor.estimator().mean();
+  const std::vector<double> before = actor.decoder().projectedMean();
 
   AbstractionPacket shortPayload = good;
   shortPayload.payload.pop_back();
@@ -98,7 +98,7 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   wrongStep.step = 5;
   for (const AbstractionPacket* p : {&shortPayload, &offMap, &wrongStep}) {
     EXPECT_TRUE(actor.applyAbstraction(*p).has_value());
-    EXPECT_EQ(actor.estimator().mean(), before);
+    EXPECT_EQ(actor.decoder().projectedMean(), before);
   }
   EXPECT_FALSE(actor.applyAbstraction(good).has_value());
   const auto duplicate = actor.applyAbstraction(good);

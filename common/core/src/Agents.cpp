@@ -80,13 +80,13 @@ std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, cons
 
 // ---------------------------------------------------------------------------------------------
 ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Codebook* codebook, Framework framework,
-                       std::uint64_t seed)
+                       std::uint64_t seed, const DecoderFactory& decoderFactory)
     : scenario_(scenario),
       truth_(truth),
       codebook_(codebook),
       framework_(framework),
       quantizer_(scenario.bits.value),
-      estimator_(truth.shape(), scenario.priorMean),
+      decoder_(decoderFactory(truth.shape(), scenario.priorMean)),
       planner_(truth.shape(), scenario.planner),
       noise_(streamSeed(seed, kActorNoiseStream)),
       targetWalk_(streamSeed(seed, kTargetStream)),
@@ -127,7 +127,7 @@ PlanPacket ActorAgent::beginStep() {
   const auto start = Clock::now();
   std::normal_distribution<double> noise(0.0, std::sqrt(scenario_.actor.noiseVariance));
   for (int j : windowCells(grid, scenario_.actor.window, position_))
-    estimator_.addDirect(j, truth_.at(j) + noise(noise_), scenario_.actor.noiseVariance);
+    decoder_->addDirect(j, truth_.at(j) + noise(noise_), scenario_.actor.noiseVariance);
   current_.decoderMs += millisecondsSince(start);
 
   PlanPacket packet;
@@ -157,7 +157,7 @@ std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& p
     return rejection;
   const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
   for (std::size_t i = 0; i < decoded.rows.size(); ++i)
-    estimator_.addAverage(decoded.rows[i].cells, quantizer_.decode(decoded.codes[i]), variance);
+    decoder_->addAverage(decoded.rows[i].cells, quantizer_.decode(decoded.codes[i]), variance);
   current_.decoderMs += millisecondsSince(start);
   current_.informed = true;
   current_.sensorPosition = packet.sensorPosition;
@@ -182,7 +182,7 @@ PlanPacket ActorAgent::finishedPacket() const {
 StepRecord ActorAgent::endStep() {
   const GridShape& grid = truth_.shape();
   auto start = Clock::now();
-  const std::vector<double> estimate = estimator_.projectedMean();
+  const std::vector<double> estimate = decoder_->projectedMean();
   current_.decoderMs += millisecondsSince(start);
 
   start = Clock::now();

@@ -36,46 +36,71 @@ EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, c
 
   // Sigma restricted to the window, shared by every template (templates only combine window cells).
   const std::vector<int> cellsInWindow = windowCells(grid, codebook.window(), centre);
-  std::unordered_map<int, Eigen::Index> local;
-  for (std::size_t a = 0; a < cellsInWindow.size(); ++a) local[cellsInWindow[a]] = static_cast<Eigen::Index>(a);
-  const Eigen::MatrixXd sigmaWindow = mirror.covarianceBlock(cellsInWindow);
   const Eigen::Index w = static_cast<Eigen::Index>(cellsInWindow.size());
+  std::unordered_map<int, int> local;
+  for (std::size_t a = 0; a < cellsInWindow.size(); ++a) local[cellsInWindow[a]] = static_cast<int>(a);
+  const Eigen::MatrixXd sigma = mirror.covarianceBlock(cellsInWindow);
 
-  EncoderChoice choice;
-  choice.costs.resize(static_cast<std::size_t>(codebook.size()));
-  double best = 0.0;
-  for (int theta = 0; theta < codebook.size(); ++theta) {
+  // Per template, the Kalman correction applied to the noise-free innovation:
+  //   delta = A^T (A Sigma A^T + V)^-1 (A x~ - A x^),
+  // with A's rows group means, so A Sigma A^T is formed from group sums in O(k w).
+  const int templates = codebook.size();
+  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(w, templates);
+  std::vector<int> sentCells(static_cast<std::size_t>(templates));
+  for (int theta = 0; theta < templates; ++theta) {
     const std::vector<AbstractionRow> rows = abstractionRows(grid, codebook, theta, centre);
     const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(k, w);  // A^theta in window coordinates
+    sentCells[static_cast<std::size_t>(theta)] = static_cast<int>(k);
+    std::vector<std::vector<int>> groups(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      for (int cell : rows[i].cells) groups[i].push_back(local.at(cell));
+    Eigen::MatrixXd groupRows(k, w);  // A Sigma
+    Eigen::VectorXd innovation(k);
     for (Eigen::Index i = 0; i < k; ++i) {
-      const auto& cells = rows[static_cast<std::size_t>(i)].cells;
-      for (int cell : cells) a(i, local[cell]) = 1.0 / static_cast<double>(cells.size());
+      const auto& g = groups[static_cast<std::size_t>(i)];
+      groupRows.row(i).setZero();
+      double tilde = 0.0, hat = 0.0;
+      for (int c : g) {
+        groupRows.row(i) += sigma.row(c);
+        const int cell = cellsInWindow[static_cast<std::size_t>(c)];
+        tilde += sensed.values[static_cast<std::size_t>(cell)];
+        hat += mean[static_cast<std::size_t>(cell)];
+      }
+      groupRows.row(i) /= static_cast<double>(g.size());
+      innovation[i] = (tilde - hat) / static_cast<double>(g.size());
     }
-    Eigen::VectorXd xTilde(w), xHat(w);
-    for (Eigen::Index c = 0; c < w; ++c) {
-      xTilde[c] = sensed.values[static_cast<std::size_t>(cellsInWindow[static_cast<std::size_t>(c)])];
-      xHat[c] = mean[static_cast<std::size_t>(cellsInWindow[static_cast<std::size_t>(c)])];
+    Eigen::MatrixXd s(k, k);  // A Sigma A^T + V I
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const auto& g = groups[static_cast<std::size_t>(j)];
+      Eigen::VectorXd column = Eigen::VectorXd::Zero(k);
+      for (int c : g) column += groupRows.col(c);
+      s.col(j) = column / static_cast<double>(g.size());
     }
-    // Kalman gain applied to the noise-free innovation: delta = A^T (A Sigma A^T + V)^-1 (A x~ - A x^).
-    Eigen::MatrixXd s = a * sigmaWindow * a.transpose();
     s.diagonal().array() += variance;
-    const Eigen::VectorXd innovation = a * (xTilde - xHat);
-    const Eigen::VectorXd delta = a.transpose() * s.ldlt().solve(innovation);
-    const MapEstimator::SparseVector change = mirror.covarianceTimes(cellsInWindow, delta);
+    const Eigen::VectorXd y = s.ldlt().solve(innovation);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const auto& g = groups[static_cast<std::size_t>(i)];
+      for (int c : g) deltas(c, theta) = y[i] / static_cast<double>(g.size());
+    }
+  }
 
-    double cost = baseCost + lambdaPerCell * static_cast<double>(k);
-    for (std::size_t i = 0; i < change.cells.size(); ++i) {
-      const int j = change.cells[i];
-      if (!sensed.sensed[static_cast<std::size_t>(j)]) continue;
-      const double before = mean[static_cast<std::size_t>(j)];
-      cost += cellTerm(j, before + change.values[i]) - cellTerm(j, before);
-    }
-    choice.costs[static_cast<std::size_t>(theta)] = cost;
-    if (choice.theta < 0 || cost < best) {
-      best = cost;
-      choice.theta = theta;
-    }
+  // x^(theta) - x^ = Sigma delta(theta), for all templates in one sparse solve.
+  const MapEstimator::SparseRows change = mirror.covarianceTimes(cellsInWindow, deltas);
+  EncoderChoice choice;
+  choice.costs.assign(static_cast<std::size_t>(templates), baseCost);
+  for (std::size_t i = 0; i < change.cells.size(); ++i) {
+    const int j = change.cells[i];
+    if (!sensed.sensed[static_cast<std::size_t>(j)]) continue;
+    const double before = mean[static_cast<std::size_t>(j)];
+    const double baseTerm = cellTerm(j, before);
+    for (int theta = 0; theta < templates; ++theta)
+      choice.costs[static_cast<std::size_t>(theta)] +=
+          cellTerm(j, before + change.values(static_cast<Eigen::Index>(i), theta)) - baseTerm;
+  }
+  for (int theta = 0; theta < templates; ++theta) {
+    double& cost = choice.costs[static_cast<std::size_t>(theta)];
+    cost += lambdaPerCell * sentCells[static_cast<std::size_t>(theta)];
+    if (choice.theta < 0 || cost < choice.costs[static_cast<std::size_t>(choice.theta)]) choice.theta = theta;
   }
   return choice;
 }

@@ -5,8 +5,8 @@
 namespace mapcomm {
 
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
-                             Framework framework, std::uint64_t seed) {
-  ActorAgent actor(scenario, truth, &codebook, framework, seed);
+                             Framework framework, std::uint64_t seed, const DecoderFactory& decoderFactory) {
+  ActorAgent actor(scenario, truth, &codebook, framework, seed, decoderFactory);
   std::unique_ptr<SensorAgent> sensor;
   if (framework != Framework::Uninformed) sensor = std::make_unique<SensorAgent>(scenario, truth, codebook, framework, seed);
   InProcessResult result;
@@ -26,7 +26,7 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
     result.steps.push_back(record);
   }
   result.summary = summarise(result.steps, toString(framework), seed, actor.reachedGoal(), actor.accumulatedCost());
-  result.finalEstimate = actor.estimator().projectedMean();
+  result.finalEstimate = actor.decoder().projectedMean();
   result.actorTraversed = actor.traversed();
   return result;
 }

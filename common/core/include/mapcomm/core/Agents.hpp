@@ -21,6 +21,7 @@
 #include "mapcomm/core/Codebook.hpp"
 #include "mapcomm/core/Encoder.hpp"
 #include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/MapDecoder.hpp"
 #include "mapcomm/core/MapEstimator.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
@@ -56,8 +57,9 @@ class ActorAgent {
  public:
   /// `codebook` may be null only for Framework::Uninformed. `truth` is the map the Actor's
   /// sensor reads (with noise); it is never used for estimation otherwise.
+  /// `decoderFactory` builds the Actor's decoder (default: the exact Kalman decoder).
   ActorAgent(const Scenario& scenario, const GridMap& truth, const Codebook* codebook, Framework framework,
-             std::uint64_t seed);
+             std::uint64_t seed, const DecoderFactory& decoderFactory = kalmanDecoderFactory());
 
   bool done() const { return done_; }
   bool reachedGoal() const { return reachedGoal_; }
@@ -73,7 +75,7 @@ class ActorAgent {
   PlanPacket finishedPacket() const;
   StepRecord endStep();
 
-  MapEstimator& estimator() { return estimator_; }
+  MapDecoder& decoder() { return *decoder_; }
   const std::vector<int>& traversed() const { return traversed_; }  // every cell entered, in order
   double accumulatedCost() const { return accumulatedCost_; }
 
@@ -83,7 +85,7 @@ class ActorAgent {
   const Codebook* codebook_;
   Framework framework_;
   Quantizer quantizer_;
-  MapEstimator estimator_;
+  std::unique_ptr<MapDecoder> decoder_;
   PathPlanner planner_;
   std::mt19937_64 noise_;
   std::mt19937_64 targetWalk_;

@@ -17,6 +17,7 @@ struct InProcessResult {
 };
 
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
-                             Framework framework, std::uint64_t seed);
+                             Framework framework, std::uint64_t seed,
+                             const DecoderFactory& decoderFactory = kalmanDecoderFactory());
 
 }  // namespace mapcomm

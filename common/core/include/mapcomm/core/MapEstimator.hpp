@@ -18,38 +18,40 @@
 #include <vector>
 
 #include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/MapDecoder.hpp"
 
 namespace mapcomm {
 
-class MapEstimator {
+class MapEstimator : public MapDecoder {
  public:
   /// Prior mean mu0 for every cell, prior variance 1, no cross-covariance.
   MapEstimator(GridShape grid, double priorMean);
 
   /// `count` independent readings of cell `cell`, each with value `value` and noise variance
   /// `variance` (> 0). Equivalent to `count` sequential Kalman updates with the same reading.
-  void addDirect(int cell, double value, double variance, int count = 1);
+  void addDirect(int cell, double value, double variance, int count = 1) override;
 
   /// One reading of the mean of `cells` (distinct linear indices on the map, not empty) with
   /// noise variance `variance` (> 0). A single cell is a direct reading.
-  void addAverage(const std::vector<int>& cells, double value, double variance);
+  void addAverage(const std::vector<int>& cells, double value, double variance) override;
 
   /// Posterior mean x_hat' (unprojected, carried forward by the filter). Solves if needed.
   const std::vector<double>& mean();
   /// Projection of the mean onto [0, 1] (the paper's equation 6): the output estimate x_hat.
-  std::vector<double> projectedMean();
+  std::vector<double> projectedMean() override;
 
   /// Posterior covariance block Sigma[cells, cells]. Precondition: `cells` are distinct.
   Eigen::MatrixXd covarianceBlock(const std::vector<int>& cells);
 
-  /// Sparse product Sigma * delta, where delta is non-zero only on `cells` (distinct; values `delta`).
-  /// Returns the cells where the product may be non-zero (`cells` first, then the other cells
-  /// that averages touch) and the product's values there.
-  struct SparseVector {
+  /// Sparse product Sigma * Delta for several right-hand sides at once: Delta's rows are
+  /// non-zero only on `cells` (distinct), one column per right-hand side. Returns the cells
+  /// where the product may be non-zero (`cells` first, then the other cells that averages
+  /// touch) and the product's rows there.
+  struct SparseRows {
     std::vector<int> cells;
-    std::vector<double> values;
+    Eigen::MatrixXd values;  // cells.size() x Delta.cols()
   };
-  SparseVector covarianceTimes(const std::vector<int>& cells, const Eigen::VectorXd& delta);
+  SparseRows covarianceTimes(const std::vector<int>& cells, const Eigen::MatrixXd& delta);
 
   const GridShape& grid() const { return grid_; }
   double priorMean() const { return priorMean_; }
@@ -77,8 +79,13 @@ class MapEstimator {
   std::vector<int> touched_;
   std::vector<int> changedDirect_;   // cells whose D or eta changed since the last solve
   std::vector<Column> columns_;
-  std::unordered_map<int, std::vector<int>> columnsOfCell_;
-  std::vector<int> supportCells_;    // cells in some column, in order of first use
+  const std::vector<int>* columnsOf(int cell) const {
+    const int slot = supportSlot_[static_cast<std::size_t>(cell)];
+    return slot < 0 ? nullptr : &supportColumns_[static_cast<std::size_t>(slot)];
+  }
+  std::vector<int> supportSlot_;                  // per cell: index into supportCells_, or -1
+  std::vector<int> supportCells_;                 // cells in some column, in order of first use
+  std::vector<std::vector<int>> supportColumns_;  // the columns through each support cell
   std::vector<std::unordered_map<int, double>> mUpper_;  // M, upper triangle by row
   // The factorisation of M, a cache: a copied estimator refactorises on first use.
   struct Factor {

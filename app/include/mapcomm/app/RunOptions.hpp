@@ -1,0 +1,30 @@
+#pragma once
+// The command line shared by mapcomm-actor and mapcomm-sensor.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mapcomm/core/Scenario.hpp"
+
+namespace mapcomm::app {
+
+struct RunOptions {
+  std::string scenarioFile;
+  Framework framework = Framework::AbstractionSelection;
+  std::uint32_t seed = 1;
+  std::optional<std::string> domain;   // as typed; resolved with MAPCOMM_DDS_DOMAIN
+  std::optional<std::string> profile;  // as typed; resolved with MAPCOMM_DDS_PROFILE
+  std::optional<std::string> peers;    // as typed; resolved with MAPCOMM_DDS_PEERS
+  std::string outDir;
+  std::vector<std::string> overrides;  // --set key=value
+  std::string logLevel = "info";
+  double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
+  double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
+};
+
+/// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
+/// message naming the flag on bad input. `program` is "mapcomm-actor" or "mapcomm-sensor".
+RunOptions parseRunOptions(int argc, char** argv, const std::string& program);
+
+}  // namespace mapcomm::app

@@ -1,0 +1,47 @@
+#include "mapcomm/app/RunOptions.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+namespace mapcomm::app {
+
+RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
+  RunOptions options;
+  CLI::App cli{program + ": one robot of the mapcomm pair (Actor: rover; Sensor: drone), over DDS"};
+  std::string framework = "as";
+  long long seed = 1;
+  std::string domain, profile, peers;
+  cli.add_option("--scenario", options.scenarioFile, "scenario YAML file")->required();
+  cli.add_option("--framework", framework, "u (no Sensor), as (abstraction selection), fi (full information)");
+  cli.add_option("--seed", seed, "random seed, 0..4294967295 (noise and target walk)");
+  cli.add_option("--domain", domain, "DDS domain id 0..232 (default: $MAPCOMM_DDS_DOMAIN or 0)");
+  cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or config/dds/loopback.xml)");
+  cli.add_option("--peers", peers, "comma-separated IPv4 initial peers (default: $MAPCOMM_DDS_PEERS)");
+  cli.add_option("--out", options.outDir, "folder for the results")->required();
+  cli.add_option("--set", options.overrides, "override a scenario key, e.g. --set actor.noise_variance=1e-5");
+  cli.add_option("--log-level", options.logLevel, "error, warn, info or debug");
+  cli.add_option("--handshake-timeout", options.handshakeTimeoutSeconds, "seconds to wait for the peer at start-up");
+  cli.add_option("--peer-timeout", options.peerTimeoutSeconds, "Sensor: seconds without a plan before it gives up");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::exit(cli.exit(e));
+  } catch (const CLI::ParseError& e) {
+    throw std::invalid_argument(e.what() + std::string(" (see --help)"));
+  }
+  options.framework = parseFramework(framework);
+  if (seed < 0 || seed > static_cast<long long>(std::numeric_limits<std::uint32_t>::max()))
+    throw std::invalid_argument("--seed must be in 0..4294967295, got " + std::to_string(seed));
+  options.seed = static_cast<std::uint32_t>(seed);
+  if (!domain.empty()) options.domain = domain;
+  if (!profile.empty()) options.profile = profile;
+  if (!peers.empty()) options.peers = peers;
+  if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
+  if (!(options.peerTimeoutSeconds > 0.0)) throw std::invalid_argument("--peer-timeout must be positive");
+  return options;
+}
+
+}  // namespace mapcomm::app

@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  mapcomm DDS profile: TWO HOSTS over UDPv4.
+
+  For the Actor and the Sensor on two machines (or two network namespaces joined by a veth pair)
+  on one network segment. NOT for the machines of the project's CI: this profile puts DDS traffic
+  on every network interface.
+  - one UDPv4 transport, no interface whitelist (every interface), builtin transports off (no
+    shared memory, which would not work across hosts anyway and hides real datagrams on one host);
+  - default discovery: SPDP multicast to 239.255.0.1:7400 on every interface, plus unicast;
+  - where multicast does not pass (routed networks, some Wi-Fi), name the other host:
+    MAPCOMM_DDS_PEERS=192.168.1.20 (comma-separated IPv4 addresses) or the program's peers
+    option; DdsSession adds them to the builtin initial peers list.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>mapcomm_udp_any</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="mapcomm_participant">
+      <rtps>
+        <name>mapcomm</name>
+        <userTransports>
+          <transport_id>mapcomm_udp_any</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

@@ -1,0 +1,351 @@
+// DDS exchanges between sessions in one process. Everything stays on loopback: the sessions use
+// config/dds/loopback.xml (UDPv4 on 127.0.0.1 only, no multicast) and intraprocess delivery is
+// switched off, so samples really cross loopback UDP sockets as they would between processes.
+// Each test picks its domain from the process id (ctest runs every test in its own process), so
+// parallel test runs rarely share a domain. Every wait is bounded.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/WireCodec.hpp"
+
+using namespace mapcomm;
+using namespace mapcomm::transport;
+using namespace std::chrono_literals;
+
+namespace {
+
+const GridShape kGrid{64, 80};
+constexpr auto kMatchTimeout = 10s;  // discovery over loopback takes well under a second
+constexpr auto kReceiveTimeout = 5s;
+
+int testDomain() { return static_cast<int>(getpid() % (kMaxDomain + 1)); }
+
+DdsConfig loopbackConfig() {
+  DdsConfig config;
+  config.domain = testDomain();
+  config.profileFile = std::string(MAPCOMM_SOURCE_DIR) + "/config/dds/loopback.xml";
+  return config;
+}
+
+HelloInfo hello(const std::string& role) {
+  return HelloInfo{role, "test scenario", 0x0123456789abcdefULL, "as", 5u, role == "actor" ? 1u : 2u};
+}
+
+class DdsSessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // Force the UDP path even between participants of one process.
+    eprosima::fastrtps::LibrarySettingsAttributes settings;
+    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+  }
+};
+
+PlanPacket plan(std::uint32_t step, Cell from) {
+  PlanPacket p;
+  p.step = step;
+  p.actorPosition = from;
+  p.path = {from, {from.row, from.col + 1}, {from.row + 1, from.col + 1}, {from.row + 2, from.col + 1}};
+  p.appliedSteps = {step == 0 ? 0 : step - 1};
+  return p;
+}
+
+AbstractionPacket abstraction(std::uint32_t step, std::size_t payloadBytes) {
+  AbstractionPacket a;
+  a.step = step;
+  a.sensorPosition = Cell{static_cast<int>(step % 64), 79};
+  for (std::size_t i = 0; i < payloadBytes; ++i) {
+    a.payload.push_back(static_cast<std::uint8_t>(i * 31 + step));
+  }
+  return a;
+}
+
+// Fast DDS allows one profile file per process (see DdsSession.hpp). ctest runs every test in its
+// own process; when the whole binary runs in one process, a test needing another profile file
+// than an earlier test's cannot run and is skipped.
+#define SKIP_IF_PROFILE_LOADED_OTHER_THAN(file)                                                        \
+  do {                                                                                            \
+    const auto loaded = DdsSession::processProfileFile();                                         \
+    if (loaded && *loaded != (file)) {                                                            \
+      GTEST_SKIP() << "this process already loaded " << *loaded << "; run this test alone (ctest does)"; \
+    }                                                                                             \
+  } while (false)
+
+std::string writeTempProfile(const std::string& name, const std::string& xml) {
+  const std::string path = ::testing::TempDir() + "/mapcomm_" + std::to_string(getpid()) + "_" + name + ".xml";
+  std::ofstream(path) << xml;
+  return path;
+}
+
+}  // namespace
+
+TEST_F(DdsSessionTest, ActorAndSensorExchangeHelloPlansAndAbstractions) {
+  // The Actor starts first and says hello before the Sensor exists: TRANSIENT_LOCAL must still
+  // deliver it.
+  DdsSession actor(Role::Actor, loopbackConfig());
+  actor.sendHello(hello("actor"));
+  DdsSession sensor(Role::Sensor, loopbackConfig());
+  sensor.sendHello(hello("sensor"));
+
+  HelloInfo got;
+  ReceiveStatus status = sensor.receiveHello(got, kReceiveTimeout);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got, hello("actor"));
+  EXPECT_EQ(checkPeer(hello("sensor"), got), std::nullopt);
+  status = actor.receiveHello(got, kReceiveTimeout);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got, hello("sensor"));
+
+  ASSERT_TRUE(actor.waitForMatch(kMatchTimeout));
+  ASSERT_TRUE(sensor.waitForMatch(kMatchTimeout));
+
+  // A few lock-step rounds; payload sizes include 338 bytes (beyond the generated code's
+  // 100-element default bound for unbounded sequences) and an empty payload.
+  const std::size_t payloadSizes[] = {1, 7, 338, 0, 2000};
+  for (std::uint32_t step = 0; step < 5; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    const PlanPacket sentPlan = plan(step, Cell{static_cast<int>(step), static_cast<int>(2 * step)});
+    actor.sendPlan(sentPlan);
+    PlanPacket gotPlan;
+    status = sensor.receivePlan(gotPlan, kGrid, kReceiveTimeout);
+    ASSERT_TRUE(status.ok()) << status.error;
+    EXPECT_EQ(gotPlan.step, sentPlan.step);
+    EXPECT_EQ(gotPlan.actorPosition, sentPlan.actorPosition);
+    EXPECT_EQ(gotPlan.path, sentPlan.path);
+    EXPECT_EQ(gotPlan.appliedSteps, sentPlan.appliedSteps);
+    EXPECT_FALSE(gotPlan.finished);
+
+    const AbstractionPacket sent = abstraction(step, payloadSizes[step]);
+    sensor.sendAbstraction(sent);
+    EXPECT_EQ(sensor.lastSentAbstractionBytes(), 16 + payloadSizes[step]);
+    AbstractionPacket gotAbstraction;
+    status = actor.receiveAbstraction(gotAbstraction, kReceiveTimeout, kGrid);
+    ASSERT_TRUE(status.ok()) << status.error;
+    EXPECT_EQ(gotAbstraction.step, step);
+    EXPECT_EQ(gotAbstraction.sensorPosition, sent.sensorPosition);
+    EXPECT_EQ(gotAbstraction.payload, sent.payload);
+    EXPECT_EQ(actor.lastReceivedAbstractionBytes(), 16 + payloadSizes[step]);
+  }
+
+  PlanPacket last;
+  last.step = 5;
+  last.actorPosition = Cell{63, 79};
+  last.finished = true;
+  actor.sendPlan(last);
+  PlanPacket gotLast;
+  status = sensor.receivePlan(gotLast, kGrid, kReceiveTimeout);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_TRUE(gotLast.finished);
+  EXPECT_TRUE(gotLast.path.empty());
+  EXPECT_TRUE(actor.flush(kReceiveTimeout));
+  EXPECT_TRUE(sensor.flush(kReceiveTimeout));
+
+  // Nothing more was sent: the next receive times out after about its timeout.
+  const auto start = std::chrono::steady_clock::now();
+  AbstractionPacket none;
+  status = actor.receiveAbstraction(none, 300ms);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(status.code, ReceiveCode::Timeout);
+  EXPECT_GE(waited, 290ms);
+  EXPECT_LT(waited, 2s);
+}
+
+TEST_F(DdsSessionTest, MalformedSamplesAreReportedAndConsumed) {
+  DdsSession actor(Role::Actor, loopbackConfig());
+  DdsSession sensor(Role::Sensor, loopbackConfig());
+  DdsSession injector(Role::Test, loopbackConfig());
+  ASSERT_TRUE(injector.waitForMatch(Topic::Abstraction, kMatchTimeout));
+  ASSERT_TRUE(injector.waitForMatch(Topic::Plan, kMatchTimeout));
+
+  msg::Abstraction offMap = toWire(abstraction(3, 4));
+  offMap.sensor_row(static_cast<std::uint16_t>(kGrid.rows));  // one past the last row
+  injector.writeRawAbstraction(offMap);
+  injector.writeRawAbstraction(toWire(abstraction(4, 4)));
+
+  AbstractionPacket a;
+  ReceiveStatus status = actor.receiveAbstraction(a, kReceiveTimeout, kGrid);
+  EXPECT_EQ(status.code, ReceiveCode::Malformed);
+  EXPECT_NE(status.error.find("sensor position"), std::string::npos) << status.error;
+  EXPECT_EQ(actor.lastReceivedAbstractionBytes(), 20u);
+  status = actor.receiveAbstraction(a, kReceiveTimeout, kGrid);  // the next, valid sample
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(a.step, 4u);
+
+  msg::Plan badPlan = toWire(plan(7, Cell{1, 1}));
+  badPlan.path_length(static_cast<std::uint16_t>(badPlan.path_length() + 4));  // moves no longer fit
+  injector.writeRawPlan(badPlan);
+  PlanPacket p;
+  status = sensor.receivePlan(p, kGrid, kReceiveTimeout);
+  EXPECT_EQ(status.code, ReceiveCode::Malformed);
+  EXPECT_NE(status.error.find("path_length"), std::string::npos) << status.error;
+}
+
+TEST_F(DdsSessionTest, OwnSamplesAndOwnMatchesDoNotCount) {
+  // Alone on the domain: the Actor's Hello writer matches only its own Hello reader.
+  DdsSession actor(Role::Actor, loopbackConfig());
+  actor.sendHello(hello("actor"));
+  HelloInfo got;
+  EXPECT_EQ(actor.receiveHello(got, 500ms).code, ReceiveCode::Timeout);
+  EXPECT_FALSE(actor.waitForMatch(Topic::Hello, 500ms));
+  EXPECT_FALSE(actor.waitForMatch(500ms));
+}
+
+TEST_F(DdsSessionTest, RoleDecidesWhichEndpointsExist) {
+  DdsSession actor(Role::Actor, loopbackConfig());
+  EXPECT_THROW(actor.sendAbstraction(abstraction(0, 1)), std::logic_error);
+  PlanPacket p;
+  EXPECT_THROW(actor.receivePlan(p, kGrid, 10ms), std::logic_error);
+  EXPECT_THROW(actor.waitForMatch(Topic::Abstraction, 10ms), std::logic_error);
+  DdsSession sensor(Role::Sensor, loopbackConfig());
+  EXPECT_THROW(sensor.sendPlan(plan(0, Cell{0, 0})), std::logic_error);
+  AbstractionPacket a;
+  EXPECT_THROW(sensor.receiveAbstraction(a, 10ms), std::logic_error);
+
+  EXPECT_EQ(parseRole("sensor"), Role::Sensor);
+  EXPECT_THROW(parseRole("Actor "), std::invalid_argument);
+}
+
+TEST_F(DdsSessionTest, InitialPeersAreAddedProgrammatically) {
+  // Loopback-only transport with no initial peers and no multicast: the participants can only
+  // find each other through the peers DdsSession adds from DdsConfig::initialPeers.
+  const std::string path = writeTempProfile("nopeers", R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>nopeers_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="mapcomm_participant">
+      <rtps>
+        <userTransports><transport_id>nopeers_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList><locator><udpv4/></locator></metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+)");
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(path);
+  DdsConfig config;
+  config.domain = testDomain();
+  config.profileFile = path;
+  config.initialPeers = {"127.0.0.1"};
+  DdsSession actor(Role::Actor, config);
+  DdsSession sensor(Role::Sensor, config);
+  actor.sendHello(hello("actor"));
+  HelloInfo got;
+  const ReceiveStatus status = sensor.receiveHello(got, kMatchTimeout);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got.role, "actor");
+  std::remove(path.c_str());
+}
+
+TEST_F(DdsSessionTest, BadProfilesFailClearly) {
+  DdsConfig config = loopbackConfig();
+  config.profileFile = std::string(MAPCOMM_SOURCE_DIR) + "/config/dds/absent.xml";
+  EXPECT_THROW(DdsSession(Role::Actor, config), std::invalid_argument);
+
+  config.domain = 300;
+  EXPECT_THROW(DdsSession(Role::Actor, config), std::invalid_argument);
+  config.domain = testDomain();
+
+  // A file without the participant profile (needs a process that has loaded no profile yet).
+  if (DdsSession::processProfileFile()) {
+    GTEST_SKIP() << "this process already loaded a profile file; run this test alone (ctest does)";
+  }
+  config.profileFile = writeTempProfile("otherprofile", R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <participant profile_name="someone_else"><rtps/></participant>
+  </profiles>
+</dds>
+)");
+  try {
+    DdsSession session(Role::Actor, config);
+    ADD_FAILURE() << "a profile file without mapcomm_participant was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mapcomm_participant"), std::string::npos) << e.what();
+  }
+  std::remove(config.profileFile.c_str());
+  // That file did not lock the process to it: the proper profile still loads.
+  EXPECT_NO_THROW(DdsSession(Role::Actor, loopbackConfig()));
+}
+
+TEST_F(DdsSessionTest, OneProfileFilePerProcess) {
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(loopbackConfig().profileFile);
+  DdsSession first(Role::Actor, loopbackConfig());
+  EXPECT_EQ(DdsSession::processProfileFile(), loopbackConfig().profileFile);
+  DdsConfig other = loopbackConfig();
+  other.profileFile = std::string(MAPCOMM_SOURCE_DIR) + "/config/dds/shm.xml";
+  try {
+    DdsSession second(Role::Sensor, other);
+    ADD_FAILURE() << "a second profile file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("one profile file per process"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(DdsSession(Role::Sensor, loopbackConfig()));  // the same file again is fine
+}
+
+// The network rule, as the participant QoS the default profile gives: UDPv4 on 127.0.0.1 only,
+// no builtin transports, no multicast locator, discovery through the initial peer 127.0.0.1.
+TEST_F(DdsSessionTest, DefaultProfileIsLoopbackOnly) {
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(loopbackConfig().profileFile);
+  DdsConfig config = resolveDdsConfig({}, [](const std::string&) { return std::optional<std::string>(); });
+  EXPECT_EQ(config.profileFile, loopbackConfig().profileFile);
+  config.domain = testDomain();
+  DdsSession session(Role::Actor, config);  // loads the profile exactly as the programs do
+
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  ASSERT_EQ(eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                "mapcomm_participant", qos),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      qos.transport().user_transports.front());
+  ASSERT_NE(udp, nullptr) << "the only transport must be UDPv4";
+  EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+
+  const auto& builtin = qos.wire_protocol().builtin;
+  EXPECT_TRUE(builtin.metatrafficMulticastLocatorList.empty());
+  EXPECT_EQ(builtin.metatrafficUnicastLocatorList.size(), 1u);  // explicit: no default multicast
+  EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
+  ASSERT_FALSE(builtin.initialPeersList.empty());
+  for (const auto& peer : builtin.initialPeersList) {
+    EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(peer), "127.0.0.1");
+  }
+}
+
+// Shared memory only: traffic-free, and it must still carry the exchange.
+TEST_F(DdsSessionTest, ShmProfileExchanges) {
+  DdsConfig config = loopbackConfig();
+  config.profileFile = std::string(MAPCOMM_SOURCE_DIR) + "/config/dds/shm.xml";
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(config.profileFile);
+  DdsSession actor(Role::Actor, config);
+  DdsSession sensor(Role::Sensor, config);
+  ASSERT_TRUE(actor.waitForMatch(kMatchTimeout));
+  ASSERT_TRUE(sensor.waitForMatch(kMatchTimeout));
+  const AbstractionPacket sent = abstraction(9, 338);
+  sensor.sendAbstraction(sent);
+  AbstractionPacket got;
+  const ReceiveStatus status = actor.receiveAbstraction(got, kReceiveTimeout, kGrid);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got.payload, sent.payload);
+}
