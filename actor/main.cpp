@@ -1,0 +1,170 @@
+// mapcomm-actor: the rover. Measures its window, sends its plan to the Sensor, fuses the
+// Sensor's abstraction, replans and moves, one step at a time (the paper's Fig. 3), until it
+// reaches the goal or its step limit. Continues uninformed if the Sensor is absent or silent.
+//
+// Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
+//             2 bad input or refused peer, 130 stopped by SIGINT/SIGTERM (results written).
+#include <chrono>
+#include <iostream>
+#include <random>
+
+#include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/RunOptions.hpp"
+#include "mapcomm/app/StopSignal.hpp"
+#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/io/Results.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+#include "mapcomm/transport/DdsSession.hpp"
+#ifdef MAPCOMM_HAVE_QP
+#include "mapcomm/qp/QpDecoder.hpp"
+#endif
+
+using namespace mapcomm;
+using namespace std::chrono;
+
+namespace {
+
+DecoderFactory decoderFor(const Scenario& scenario) {
+  if (scenario.decoder == "kalman") return kalmanDecoderFactory();
+#ifdef MAPCOMM_HAVE_QP
+  return qp::qpDecoderFactory();
+#else
+  throw std::invalid_argument(scenario.sourceFile + ": decoder 'qp' needs a build with Ipopt (coinor-libipopt-dev)");
+#endif
+}
+
+transport::HelloInfo helloFor(const io::LoadedScenario& loaded, const app::RunOptions& options) {
+  transport::HelloInfo hello;
+  hello.role = "actor";
+  hello.scenarioName = loaded.scenario.name;
+  hello.scenarioHash = loaded.hash;
+  hello.framework = toString(options.framework);
+  hello.seed = options.seed;
+  hello.sessionNonce = std::random_device{}();
+  return hello;
+}
+
+int run(const app::RunOptions& options) {
+  const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
+  const Scenario& scenario = loaded.scenario;
+  const GridShape grid = loaded.map.shape();
+  ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, decoderFor(scenario));
+  const int horizon = scenario.sensor.horizon;
+  const auto stepTimeout = duration_cast<milliseconds>(duration<double>(scenario.channel.timeoutSeconds));
+
+  io::RunOutput output;
+  output.scenarioName = scenario.name;
+  output.actorStart = scenario.actor.start;
+  output.goal = scenario.actor.goal;
+  int rejected = 0, timeouts = 0;
+
+  // The Sensor's side of the conversation; none in U.
+  std::unique_ptr<transport::DdsSession> session;
+  bool sensorAlive = false;
+  if (options.framework != Framework::Uninformed) {
+    session = std::make_unique<transport::DdsSession>(
+        transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers}));
+    const transport::HelloInfo mine = helloFor(loaded, options);
+    session->sendHello(mine);
+    transport::HelloInfo peer;
+    const auto handshakeDeadline = steady_clock::now() + duration<double>(options.handshakeTimeoutSeconds);
+    while (!app::stopRequested() && steady_clock::now() < handshakeDeadline) {
+      const transport::ReceiveStatus status = session->receiveHello(peer, milliseconds(200));
+      if (status.code == transport::ReceiveCode::Timeout) continue;
+      if (!status.ok()) {
+        ++rejected;
+        app::logWarn("rejected a hello sample: " + status.error);
+        continue;
+      }
+      if (auto refusal = transport::checkPeer(mine, peer)) {
+        app::logError("refusing the Sensor: " + *refusal);
+        return 2;
+      }
+      sensorAlive = session->waitForMatch(duration_cast<milliseconds>(handshakeDeadline - steady_clock::now()));
+      break;
+    }
+    if (sensorAlive) {
+      app::logInfo("Sensor found (scenario '" + peer.scenarioName + "', framework " + peer.framework + ")");
+    } else if (!app::stopRequested()) {
+      ++timeouts;
+      app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
+                   " s: continuing uninformed");
+    }
+  }
+
+  while (!actor.done() && !app::stopRequested()) {
+    const PlanPacket plan = actor.beginStep();
+    std::size_t serialized = 0;
+    if (sensorAlive && static_cast<int>(plan.step) < horizon) {
+      session->sendPlan(plan);
+      const auto deadline = steady_clock::now() + stepTimeout;
+      bool applied = false;
+      while (!applied && !app::stopRequested()) {
+        const auto left = duration_cast<milliseconds>(deadline - steady_clock::now());
+        if (left.count() <= 0) break;
+        AbstractionPacket packet;
+        const transport::ReceiveStatus status = session->receiveAbstraction(packet, left, grid);
+        if (status.code == transport::ReceiveCode::Timeout) break;
+        if (!status.ok()) {
+          ++rejected;
+          app::logWarn("step " + std::to_string(plan.step) + ": rejected a malformed abstraction sample: " + status.error);
+          continue;
+        }
+        if (auto rejection = actor.applyAbstraction(packet)) {
+          ++rejected;
+          app::logWarn("step " + std::to_string(plan.step) + ": rejected an abstraction: " + rejection->reason);
+          continue;
+        }
+        applied = true;
+        serialized = session->lastReceivedAbstractionBytes();
+      }
+      if (!applied && !app::stopRequested()) {
+        ++timeouts;
+        sensorAlive = false;
+        app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within " +
+                     std::to_string(scenario.channel.timeoutSeconds) + " s: the Sensor is silent, continuing uninformed");
+      }
+    }
+    StepRecord record = actor.endStep();
+    record.serializedBytes = serialized;
+    output.steps.push_back(record);
+    if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
+    app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
+                  (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));
+  }
+  if (sensorAlive) {
+    session->sendPlan(actor.finishedPacket());  // tells the Sensor to stop early if it is still flying
+    session->flush(milliseconds(2000));
+  }
+
+  const bool interrupted = app::stopRequested() && !actor.done();
+  output.summary = summarise(output.steps, toString(options.framework), options.seed, actor.reachedGoal(), actor.accumulatedCost());
+  output.summary.rejectedSamples = rejected;
+  output.summary.sensorTimeouts = timeouts;
+  output.finalEstimate = actor.decoder().projectedMean();
+  output.actorTraversed = actor.traversed();
+  io::writeRunOutput(options.outDir, grid, output);
+  const RunSummary& s = output.summary;
+  std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
+            << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
+            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", payload bytes " << s.payloadBytesTotal
+            << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
+            << s.sensorTimeouts << "; results in " << options.outDir << std::endl;
+  if (interrupted) return 130;
+  return s.reachedGoal ? 0 : 4;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const app::RunOptions options = app::parseRunOptions(argc, argv, "mapcomm-actor");
+    app::setLog("mapcomm-actor", app::parseLogLevel(options.logLevel));
+    app::installStopHandlers();
+    return run(options);
+  } catch (const std::exception& e) {
+    app::setLog("mapcomm-actor", app::LogLevel::Error);
+    app::logError(e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,70 @@
+#include "ResultsMerge.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/io/Results.hpp"
+
+namespace mapcomm::tools {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  return fields;
+}
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+bool mergeSensorTimings(const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder);
+  std::ifstream sensorIn(dir / "sensor_steps.csv"), actorIn(dir / "steps.csv"), summaryIn(dir / "summary.json");
+  if (!sensorIn || !actorIn || !summaryIn) return false;
+  std::string line;
+  std::getline(sensorIn, line);
+  const std::vector<std::string> sensorHeader = split(line);
+  const int stepColumn = column(sensorHeader, "step"), encoderColumn = column(sensorHeader, "encoder_ms");
+  std::map<std::string, std::string> encoderByStep;
+  while (std::getline(sensorIn, line)) {
+    const std::vector<std::string> f = split(line);
+    if (static_cast<int>(f.size()) > encoderColumn) encoderByStep[f[static_cast<std::size_t>(stepColumn)]] = f[static_cast<std::size_t>(encoderColumn)];
+  }
+  std::getline(actorIn, line);
+  const std::vector<std::string> header = split(line);
+  const int actorStep = column(header, "step"), actorEncoder = column(header, "encoder_ms"), theta = column(header, "theta");
+  std::ostringstream merged;
+  merged << line << '\n';
+  std::vector<double> applied;  // encoder times of the abstractions the Actor applied
+  while (std::getline(actorIn, line)) {
+    std::vector<std::string> f = split(line);
+    auto it = encoderByStep.find(f[static_cast<std::size_t>(actorStep)]);
+    if (it != encoderByStep.end() && f[static_cast<std::size_t>(theta)] != "-1") {
+      f[static_cast<std::size_t>(actorEncoder)] = it->second;
+      applied.push_back(std::stod(it->second));
+    }
+    for (std::size_t i = 0; i < f.size(); ++i) merged << (i ? "," : "") << f[i];
+    merged << '\n';
+  }
+  nlohmann::json summary = nlohmann::json::parse(summaryIn);
+  const Percentiles p = percentiles(applied);
+  summary["encoder_ms"] = {{"p50", p.p50}, {"p99", p.p99}};
+  io::writeFileAtomically((dir / "steps.csv").string(), merged.str());
+  io::writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  return true;
+}
+
+}  // namespace mapcomm::tools

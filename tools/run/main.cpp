@@ -1,0 +1,161 @@
+// mapcomm-run: launches mapcomm-sensor (AS, FI) and mapcomm-actor as child processes on this
+// host, waits for both with a timeout, and leaves the results in the output folder:
+// summary.json, steps.csv, estimate.csv, final_map.png, sensor_steps.csv, sensor_summary.json,
+// actor.log and sensor.log.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "ResultsMerge.hpp"
+#include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/StopSignal.hpp"
+#include "mapcomm/core/Scenario.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+using namespace std::chrono;
+
+namespace {
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int status = -1;
+  bool exited = false;
+};
+
+Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  std::vector<std::string> all{program.string()};
+  all.insert(all.end(), args.begin(), args.end());
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  Child child{name};
+  const int error = posix_spawn(&child.pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw std::runtime_error("cannot start " + program.string() + ": " + std::strerror(error));
+  return child;
+}
+
+void reap(Child& c) {
+  if (c.exited || c.pid < 0) return;
+  int status = 0;
+  if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+    c.exited = true;
+    c.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+}
+
+void stop(Child& c, int signal) {
+  if (!c.exited && c.pid > 0) kill(c.pid, signal);
+}
+
+std::string lastLine(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"mapcomm-run: run the Actor and the Sensor as two processes over DDS on this host"};
+  std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info";
+  long long seed = 1;
+  double timeoutSeconds = 900;
+  std::vector<std::string> overrides;
+  cli.add_option("scenario", scenario, "scenario YAML file")->required();
+  cli.add_option("--framework", framework, "u, as or fi");
+  cli.add_option("--out", outDir, "folder for the results")->required();
+  cli.add_option("--seed", seed, "random seed, 0..4294967295");
+  cli.add_option("--set", overrides, "override a scenario key (passed to both programs)");
+  cli.add_option("--domain", domain, "DDS domain 0..232 (default: $MAPCOMM_DDS_DOMAIN, else one derived from the process id)");
+  cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or the loopback profile)");
+  cli.add_option("--timeout", timeoutSeconds, "seconds before both programs are stopped");
+  cli.add_option("--log-level", logLevel, "error, warn, info or debug (for both programs)");
+  CLI11_PARSE(cli, argc, argv);
+  mapcomm::app::setLog("mapcomm-run", mapcomm::app::LogLevel::Info);
+  try {
+    const mapcomm::Framework f = mapcomm::parseFramework(framework);
+    if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
+    mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    fs::create_directories(outDir);
+    if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(20 + getpid() % 200);
+    std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", std::to_string(seed),
+                                    "--out", outDir, "--log-level", logLevel};
+    if (!domain.empty()) common.insert(common.end(), {"--domain", domain});
+    if (!profile.empty()) common.insert(common.end(), {"--profile", profile});
+    for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
+    const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
+
+    mapcomm::app::installStopHandlers();
+    std::vector<Child> children;
+    if (f != mapcomm::Framework::Uninformed)
+      children.push_back(spawn("sensor", binDir / "mapcomm-sensor", common, fs::path(outDir) / "sensor.log"));
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", common, fs::path(outDir) / "actor.log"));
+    const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
+    bool timedOut = false;
+    while (true) {
+      bool all = true;
+      for (Child& c : children) {
+        reap(c);
+        all = all && c.exited;
+      }
+      if (all) break;
+      if (mapcomm::app::stopRequested() || steady_clock::now() > deadline) {
+        timedOut = !mapcomm::app::stopRequested();
+        for (Child& c : children) stop(c, SIGTERM);
+        const auto grace = steady_clock::now() + seconds(10);
+        while (steady_clock::now() < grace) {
+          bool done = true;
+          for (Child& c : children) {
+            reap(c);
+            done = done && c.exited;
+          }
+          if (done) break;
+          std::this_thread::sleep_for(milliseconds(50));
+        }
+        for (Child& c : children) stop(c, SIGKILL);
+        for (Child& c : children) {
+          if (!c.exited && c.pid > 0) waitpid(c.pid, nullptr, 0);
+          c.exited = true;
+        }
+        break;
+      }
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    mapcomm::tools::mergeSensorTimings(outDir);
+    int rc = 0;
+    for (const Child& c : children) {
+      std::cout << "  " << c.name << " (exit " << c.status << "): " << lastLine(fs::path(outDir) / (c.name + ".log")) << "\n";
+      if (c.status != 0 && rc == 0) rc = c.status;
+    }
+    if (timedOut) {
+      mapcomm::app::logError("timed out after " + std::to_string(timeoutSeconds) + " s; both programs stopped");
+      return 124;
+    }
+    std::cout << "mapcomm-run: results in " << fs::absolute(outDir).string() << " (summary.json, steps.csv, final_map.png)"
+              << std::endl;
+    return rc;
+  } catch (const std::exception& e) {
+    mapcomm::app::logError(e.what());
+    return 2;
+  }
+}
