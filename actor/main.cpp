@@ -24,10 +24,12 @@ using namespace std::chrono;
 
 namespace {
 
+constexpr milliseconds kPollInterval{200};
+
 DecoderFactory decoderFor(const Scenario& scenario) {
   if (scenario.decoder == "kalman") return kalmanDecoderFactory();
 #ifdef MAPCOMM_HAVE_QP
-  return qp::qpDecoderFactory();
+  return qpDecoderFactory();
 #else
   throw std::invalid_argument(scenario.sourceFile + ": decoder 'qp' needs a build with Ipopt (coinor-libipopt-dev)");
 #endif
@@ -69,7 +71,7 @@ int run(const app::RunOptions& options) {
     transport::HelloInfo peer;
     const auto handshakeDeadline = steady_clock::now() + duration<double>(options.handshakeTimeoutSeconds);
     while (!app::stopRequested() && steady_clock::now() < handshakeDeadline) {
-      const transport::ReceiveStatus status = session->receiveHello(peer, milliseconds(200));
+      const transport::ReceiveStatus status = session->receiveHello(peer, kPollInterval);
       if (status.code == transport::ReceiveCode::Timeout) continue;
       if (!status.ok()) {
         ++rejected;
@@ -78,6 +80,7 @@ int run(const app::RunOptions& options) {
       }
       if (auto refusal = transport::checkPeer(mine, peer)) {
         app::logError("refusing the Sensor: " + *refusal);
+        session->flush(milliseconds(2000));  // let the Sensor receive our hello and refuse too
         return 2;
       }
       sensorAlive = session->waitForMatch(duration_cast<milliseconds>(handshakeDeadline - steady_clock::now()));
@@ -103,8 +106,9 @@ int run(const app::RunOptions& options) {
         const auto left = duration_cast<milliseconds>(deadline - steady_clock::now());
         if (left.count() <= 0) break;
         AbstractionPacket packet;
-        const transport::ReceiveStatus status = session->receiveAbstraction(packet, left, grid);
-        if (status.code == transport::ReceiveCode::Timeout) break;
+        // Short waits, so that a stop signal is noticed within kPollInterval.
+        const transport::ReceiveStatus status = session->receiveAbstraction(packet, std::min(left, kPollInterval), grid);
+        if (status.code == transport::ReceiveCode::Timeout) continue;
         if (!status.ok()) {
           ++rejected;
           app::logWarn("step " + std::to_string(plan.step) + ": rejected a malformed abstraction sample: " + status.error);

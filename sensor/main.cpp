@@ -25,6 +25,8 @@ using namespace std::chrono;
 
 namespace {
 
+constexpr milliseconds kPollInterval{200};
+
 struct SensorStep {
   std::uint32_t step;
   Cell position;
@@ -82,7 +84,7 @@ int run(const app::RunOptions& options) {
   bool found = false;
   const auto handshakeDeadline = steady_clock::now() + duration<double>(options.handshakeTimeoutSeconds);
   while (!found && !app::stopRequested() && steady_clock::now() < handshakeDeadline) {
-    const transport::ReceiveStatus status = session.receiveHello(peer, milliseconds(200));
+    const transport::ReceiveStatus status = session.receiveHello(peer, kPollInterval);
     if (status.code == transport::ReceiveCode::Timeout) continue;
     if (!status.ok()) {
       ++rejected;
@@ -90,15 +92,16 @@ int run(const app::RunOptions& options) {
     }
     if (auto refusal = transport::checkPeer(mine, peer)) {
       app::logError("refusing the Actor: " + *refusal);
+      session.flush(milliseconds(2000));  // let the Actor receive our hello and refuse too
       writeSensorOutput(options.outDir, steps, rejected, false, mine.framework, options.seed);
       return 2;
     }
     found = true;
   }
   if (!found) {
+    writeSensorOutput(options.outDir, steps, rejected, !app::stopRequested(), mine.framework, options.seed);
     if (app::stopRequested()) return 130;
     app::logError("no Actor answered within " + std::to_string(options.handshakeTimeoutSeconds) + " s");
-    writeSensorOutput(options.outDir, steps, rejected, true, mine.framework, options.seed);
     return 3;
   }
   session.waitForMatch(duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)));
@@ -107,13 +110,19 @@ int run(const app::RunOptions& options) {
   const auto peerTimeout = duration_cast<milliseconds>(duration<double>(options.peerTimeoutSeconds));
   std::uint32_t expected = 0;
   bool lostActor = false, actorFinished = false;
+  auto lastPlan = steady_clock::now();
   while (expected < static_cast<std::uint32_t>(sensor.horizon()) && !app::stopRequested()) {
     PlanPacket plan;
-    const transport::ReceiveStatus status = session.receivePlan(plan, grid, peerTimeout);
+    // Short waits, so that a stop signal is noticed within kPollInterval.
+    const transport::ReceiveStatus status = session.receivePlan(plan, grid, kPollInterval);
     if (status.code == transport::ReceiveCode::Timeout) {
-      lostActor = true;
-      break;
+      if (steady_clock::now() - lastPlan > peerTimeout) {
+        lostActor = true;
+        break;
+      }
+      continue;
     }
+    lastPlan = steady_clock::now();
     if (!status.ok()) {
       ++rejected;
       app::logWarn("rejected a malformed plan sample: " + status.error);

@@ -1,0 +1,27 @@
+# System tests: the two executables over DDS on loopback (and across network namespaces).
+add_executable(mapcomm-fake-sensor FakeSensor.cpp)
+target_link_libraries(mapcomm-fake-sensor PRIVATE mapcomm_io mapcomm_transport)
+set_target_properties(mapcomm-fake-sensor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+# A small scenario for the system tests, written by the same helper the unit tests use.
+add_executable(mapcomm-write-tiny-scenario WriteTinyScenario.cpp)
+target_include_directories(mapcomm-write-tiny-scenario PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(mapcomm-write-tiny-scenario PRIVATE MAPCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(mapcomm-write-tiny-scenario PRIVATE mapcomm_io)
+set_target_properties(mapcomm-write-tiny-scenario PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+set(MAPCOMM_SYSTEM_TESTS
+  two_process_equals_in_process
+  payload_sizes
+  scenario_mismatch_refused
+  sensor_killed_actor_finishes
+  malformed_samples_rejected
+  stop_signal_writes_results
+  two_namespaces
+)
+foreach(name ${MAPCOMM_SYSTEM_TESTS})
+  add_test(NAME system.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(system.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS system)
+endforeach()
+add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate)
