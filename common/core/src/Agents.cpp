@@ -217,6 +217,7 @@ SensorAgent::SensorAgent(const Scenario& scenario, const GridMap& truth, const C
       framework_(framework),
       quantizer_(scenario.bits.value),
       mirror_(truth.shape(), scenario.priorMean),
+      pathConverter_(truth.shape(), scenario.encoder.sigma),
       sensed_(truth.shape()),
       noise_(streamSeed(seed, kChannelNoiseStream)),
       positions_(lawnmowerPositions(scenario.sensor.start, scenario.sensor.path, scenario.sensor.horizon)),
@@ -285,7 +286,7 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
     std::vector<int> path;
     path.reserve(plan.path.size());
     for (const Cell& c : plan.path) path.push_back(grid.index(c));
-    const std::vector<double> weights = pathWeights(grid, path, scenario_.encoder.sigma);
+    const std::vector<double>& weights = pathConverter_.weights(path);
     const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
     EncoderChoice choice =
         selectAbstraction(mirror_, sensed_, weights, codebook_, here, variance, scenario_.encoder.lambdaPerCell);

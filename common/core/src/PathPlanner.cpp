@@ -27,16 +27,19 @@ PlanResult PathPlanner::plan(const std::vector<double>& estimate, const Cell& st
   const int n = grid_.cellCount();
   const int source = grid_.index(start);
   const int target = grid_.index(goal);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  // A binary min-heap on (cost, cell) in a member buffer, reused across calls.
+  std::vector<Entry>& queue = heap_;
+  queue.clear();
+  const auto later = std::greater<Entry>();
   distance_[static_cast<std::size_t>(source)] = 0.0;
   parent_[static_cast<std::size_t>(source)] = -1;
   visitedStamp_[static_cast<std::size_t>(source)] = stamp_;
-  queue.emplace(0.0, source);
+  queue.emplace_back(0.0, source);
   bool reached = false;
   while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
+    std::pop_heap(queue.begin(), queue.end(), later);
+    const auto [d, u] = queue.back();
+    queue.pop_back();
     if (d > distance_[static_cast<std::size_t>(u)]) continue;  // stale entry
     if (u == target) {
       reached = true;
@@ -54,7 +57,8 @@ PlanResult PathPlanner::plan(const std::vector<double>& estimate, const Cell& st
         visitedStamp_[vs] = stamp_;
         distance_[vs] = candidate;
         parent_[vs] = u;
-        queue.emplace(candidate, v);
+        queue.emplace_back(candidate, v);
+        std::push_heap(queue.begin(), queue.end(), later);
       }
     }
   }

@@ -1,5 +1,6 @@
 #include "mapcomm/core/PathWeights.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -51,36 +52,54 @@ void distanceTransform1d(const std::vector<double>& f, std::vector<double>& out,
 
 }  // namespace
 
-std::vector<double> pathWeights(const GridShape& grid, const std::vector<int>& path, double sigma) {
+PathConverter::PathConverter(const GridShape& grid, double sigma) : grid_(grid) {
   if (!(sigma > 0.0)) throw std::invalid_argument("encoder.sigma must be positive");
-  const std::size_t n = static_cast<std::size_t>(grid.cellCount());
-  std::vector<double> weights(n, 0.0);
-  if (path.empty()) return weights;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> squared(n, inf);
-  for (int cell : path) squared[static_cast<std::size_t>(cell)] = 0.0;
-  const int longest = std::max(grid.rows, grid.cols);
-  std::vector<double> f(static_cast<std::size_t>(longest)), out(static_cast<std::size_t>(longest));
-  std::vector<int> v(static_cast<std::size_t>(longest));
-  std::vector<double> z(static_cast<std::size_t>(longest) + 1);
-  // Columns first, then rows.
-  f.resize(static_cast<std::size_t>(grid.rows));
-  out.resize(static_cast<std::size_t>(grid.rows));
-  for (int c = 0; c < grid.cols; ++c) {
-    for (int r = 0; r < grid.rows; ++r) f[static_cast<std::size_t>(r)] = squared[static_cast<std::size_t>(r * grid.cols + c)];
-    distanceTransform1d(f, out, v, z);
-    for (int r = 0; r < grid.rows; ++r) squared[static_cast<std::size_t>(r * grid.cols + c)] = out[static_cast<std::size_t>(r)];
-  }
-  f.resize(static_cast<std::size_t>(grid.cols));
-  out.resize(static_cast<std::size_t>(grid.cols));
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) f[static_cast<std::size_t>(c)] = squared[static_cast<std::size_t>(r * grid.cols + c)];
-    distanceTransform1d(f, out, v, z);
-    for (int c = 0; c < grid.cols; ++c) squared[static_cast<std::size_t>(r * grid.cols + c)] = out[static_cast<std::size_t>(c)];
-  }
+  const long long maxSquared = static_cast<long long>(grid.rows - 1) * (grid.rows - 1) +
+                               static_cast<long long>(grid.cols - 1) * (grid.cols - 1);
+  table_.resize(static_cast<std::size_t>(maxSquared) + 1);
   const double scale = 1.0 / (2.0 * sigma * sigma);
-  for (std::size_t j = 0; j < n; ++j) weights[j] = std::exp(-squared[j] * scale);
-  return weights;
+  for (std::size_t d2 = 0; d2 < table_.size(); ++d2) table_[d2] = std::exp(-static_cast<double>(d2) * scale);
+  const std::size_t n = static_cast<std::size_t>(grid.cellCount());
+  squared_.resize(n);
+  weights_.resize(n);
+  const std::size_t longest = static_cast<std::size_t>(std::max(grid.rows, grid.cols));
+  line_.resize(longest);
+  lineOut_.resize(longest);
+  sites_.resize(longest);
+  breaks_.resize(longest + 1);
+}
+
+const std::vector<double>& PathConverter::weights(const std::vector<int>& path) {
+  if (path.empty()) {
+    std::fill(weights_.begin(), weights_.end(), 0.0);
+    return weights_;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill(squared_.begin(), squared_.end(), inf);
+  for (int cell : path) squared_[static_cast<std::size_t>(cell)] = 0.0;
+  // Columns first, then rows (the transform is separable).
+  line_.resize(static_cast<std::size_t>(grid_.rows));
+  lineOut_.resize(static_cast<std::size_t>(grid_.rows));
+  for (int c = 0; c < grid_.cols; ++c) {
+    for (int r = 0; r < grid_.rows; ++r) line_[static_cast<std::size_t>(r)] = squared_[static_cast<std::size_t>(r * grid_.cols + c)];
+    distanceTransform1d(line_, lineOut_, sites_, breaks_);
+    for (int r = 0; r < grid_.rows; ++r) squared_[static_cast<std::size_t>(r * grid_.cols + c)] = lineOut_[static_cast<std::size_t>(r)];
+  }
+  line_.resize(static_cast<std::size_t>(grid_.cols));
+  lineOut_.resize(static_cast<std::size_t>(grid_.cols));
+  for (int r = 0; r < grid_.rows; ++r) {
+    for (int c = 0; c < grid_.cols; ++c) line_[static_cast<std::size_t>(c)] = squared_[static_cast<std::size_t>(r * grid_.cols + c)];
+    distanceTransform1d(line_, lineOut_, sites_, breaks_);
+    for (int c = 0; c < grid_.cols; ++c) squared_[static_cast<std::size_t>(r * grid_.cols + c)] = lineOut_[static_cast<std::size_t>(c)];
+  }
+  // Squared distances between grid cells are integers, exact in double: look them up.
+  for (std::size_t j = 0; j < weights_.size(); ++j) weights_[j] = table_[static_cast<std::size_t>(squared_[j])];
+  return weights_;
+}
+
+std::vector<double> pathWeights(const GridShape& grid, const std::vector<int>& path, double sigma) {
+  PathConverter converter(grid, sigma);
+  return converter.weights(path);
 }
 
 std::vector<double> pathWeightsDirect(const GridShape& grid, const std::vector<int>& path, double sigma) {

@@ -25,6 +25,7 @@
 #include "mapcomm/core/MapEstimator.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
+#include "mapcomm/core/PathWeights.hpp"
 #include "mapcomm/core/Quantizer.hpp"
 #include "mapcomm/core/Scenario.hpp"
 
@@ -136,6 +137,7 @@ class SensorAgent {
   Framework framework_;
   Quantizer quantizer_;
   MapEstimator mirror_;
+  PathConverter pathConverter_;
   SensedMap sensed_;
   std::mt19937_64 noise_;
   std::vector<Cell> positions_;

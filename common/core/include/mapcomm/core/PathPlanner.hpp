@@ -1,5 +1,6 @@
 #pragma once
 // The Actor's path planner (the paper's equations 7-8): Dijkstra on the 4-connected grid.
+#include <utility>
 #include <vector>
 
 #include "mapcomm/core/GridMap.hpp"
@@ -38,6 +39,8 @@ class PathPlanner {
   std::vector<int> parent_;
   std::vector<int> visitedStamp_;
   int stamp_ = 0;
+  using Entry = std::pair<double, int>;
+  std::vector<Entry> heap_;
 };
 
 }  // namespace mapcomm

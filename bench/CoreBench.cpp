@@ -1,0 +1,121 @@
+// Speed and memory of the estimation and planning core.
+//   build/bin/mapcomm-bench-core --benchmark_filter=Mars    Scenario 1 (256 x 256), AS
+//   build/bin/mapcomm-bench-core --benchmark_filter=Map1024 the same kind of run on 1024 x 1024
+//   build/bin/mapcomm-bench-core --benchmark_filter=Dense   the dense reference against the
+//                                                           fast decoder on the same work
+// Run one filter per process: peak_rss_mb is the process's peak (getrusage).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <chrono>
+
+#include "DenseKalman.hpp"
+#include "mapcomm/core/Abstraction.hpp"
+#include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+
+using namespace mapcomm;
+
+namespace {
+
+const std::string kMars = std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/mars/scenario.yaml";
+
+double peakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+void report(benchmark::State& state, const InProcessResult& r) {
+  state.counters["steps"] = r.summary.steps;
+  state.counters["reached_goal"] = r.summary.reachedGoal;
+  state.counters["decoder_p50_ms"] = r.summary.decoderMs.p50;
+  state.counters["decoder_p99_ms"] = r.summary.decoderMs.p99;
+  state.counters["encoder_p50_ms"] = r.summary.encoderMs.p50;
+  state.counters["encoder_p99_ms"] = r.summary.encoderMs.p99;
+  state.counters["planner_p50_ms"] = r.summary.plannerMs.p50;
+  state.counters["planner_p99_ms"] = r.summary.plannerMs.p99;
+  state.counters["peak_rss_mb"] = peakRssMb();
+}
+
+void MarsScenarioAS(benchmark::State& state) {
+  const io::LoadedScenario loaded = io::loadScenario(kMars);
+  InProcessResult result;
+  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  report(state, result);
+}
+BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The Mars map scaled 4x (each cell becomes 4 x 4 cells), positions and lawnmower scaled with
+// it, the windows and T^S kept: a 1024 x 1024 run of the same kind, four times as long.
+void Map1024AS(benchmark::State& state) {
+  io::LoadedScenario loaded = io::loadScenario(kMars);
+  const GridShape small = loaded.map.shape();
+  const GridShape big{small.rows * 4, small.cols * 4};
+  std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
+  for (int r = 0; r < big.rows; ++r)
+    for (int c = 0; c < big.cols; ++c) values[static_cast<std::size_t>(r * big.cols + c)] = loaded.map.at(Cell{r / 4, c / 4});
+  const GridMap map(big, std::move(values));
+  Scenario s = loaded.scenario;
+  auto scale = [](Cell c) { return Cell{c.row * 4, c.col * 4}; };
+  s.actor.start = scale(s.actor.start);
+  s.actor.goal = scale(s.actor.goal);
+  s.sensor.start = scale(s.sensor.start);
+  s.sensor.path.laneLength *= 4;
+  s.sensor.path.laneSpacing *= 4;
+  s.actor.maxSteps = 0;
+  validateScenario(s, map, loaded.codebook);
+  InProcessResult result;
+  for (auto _ : state) result = runInProcess(s, map, loaded.codebook, Framework::AbstractionSelection, 1);
+  report(state, result);
+}
+BENCHMARK(Map1024AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The same sequence of readings into the dense Kalman reference and the fast decoder: the
+// Actor's 11 x 11 window along a row, the Sensor's AS-like abstractions (a mix of the 16
+// templates) along a lawnmower lane, one mean per step. Map side = state.range(0).
+// range(1): 0 = both (time ratio and agreement), 1 = dense only, 2 = fast only (memory: run
+// each alone in its own process and compare peak_rss_mb).
+void DenseVersusFast(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  const bool runDense = state.range(1) != 2, runFast = state.range(1) != 1;
+  const GridShape grid{side, side};
+  const Codebook book = Codebook::load(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/templates/sensor15x15-16.txt");
+  const int steps = side - 16;
+  double denseSeconds = 0, fastSeconds = 0, maxDifference = 0;
+  for (auto _ : state) {
+    testing::DenseKalman dense(runDense ? grid.cellCount() : 1, 0.2);
+    MapEstimator fast(grid, 0.2);
+    for (int t = 0; t < steps; ++t) {
+      const Cell actor{side / 2 + 10 < side ? side / 2 + 10 : side - 1, 8 + t};
+      const Cell sensor{side / 2 - 8, 8 + t};
+      std::vector<std::pair<std::vector<int>, double>> readings;
+      for (int j : windowCells(grid, WindowShape{11, 11}, actor)) readings.push_back({{j}, 0.1 + 0.001 * (j % 97)});
+      for (const AbstractionRow& row : abstractionRows(grid, book, (t * 7) % book.size(), sensor))
+        readings.push_back({row.cells, 0.3});
+      auto start = std::chrono::steady_clock::now();
+      if (runDense)
+        for (const auto& [cells, v] : readings) dense.update(cells, v, 1e-3);
+      denseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      start = std::chrono::steady_clock::now();
+      if (runFast)
+        for (const auto& [cells, v] : readings) fast.addAverage(cells, v, 1e-3);
+      const std::vector<double>& mean = fast.mean();
+      fastSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (t + 1 == steps && runDense && runFast)
+        for (int j = 0; j < grid.cellCount(); ++j) maxDifference = std::max(maxDifference, std::abs(mean[static_cast<std::size_t>(j)] - dense.mean()[j]));
+    }
+  }
+  state.counters["cells"] = grid.cellCount();
+  state.counters["dense_ms_per_step"] = 1e3 * denseSeconds / steps;
+  state.counters["fast_ms_per_step"] = 1e3 * fastSeconds / steps;
+  if (runDense && runFast) state.counters["time_ratio_dense_over_fast"] = denseSeconds / fastSeconds;
+  state.counters["dense_covariance_mb"] = grid.cellCount() * 1.0 * grid.cellCount() * 8 / (1024.0 * 1024.0);
+  state.counters["max_mean_difference"] = maxDifference;
+  state.counters["peak_rss_mb"] = peakRssMb();
+}
+BENCHMARK(DenseVersusFast)->ArgsProduct({{64, 96}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
