@@ -25,3 +25,7 @@ add_library(mapcomm_io
 )
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qp/CMakeLists.txt)
+  add_subdirectory(qp)
+endif()

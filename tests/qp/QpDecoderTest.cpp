@@ -246,6 +246,42 @@ TEST(QpDecoderTest, ReadingsOutsideTheBoxAreHandled) {
   EXPECT_NEAR(y[1], 1.0, 1e-9);
 }
 
+// Dependent AND inconsistent rows (as quantisation makes them): the hard-equality form is
+// infeasible and must say so with Ipopt's status; the elastic form returns the least-squares
+// compromise (rows weighted by their reading counts).
+TEST(QpDecoderTest, InconsistentRowsThrowInExactFormAndAreReconciledInElasticForm) {
+  auto feedRows = [](QpDecoder& qp) {
+    qp.addDirect(0, 0.2, 1e-9);
+    qp.addDirect(1, 0.4, 1e-9);
+    qp.addAverage({0, 1}, 0.31, 1e-9);  // the mean of the two readings is 0.30
+  };
+  QpDecoder exact(GridShape{1, 2}, 0.5, withEquality(Eq::Exact));
+  feedRows(exact);
+  try {
+    exact.projectedMean();
+    ADD_FAILURE() << "the exact form solved an inconsistent system";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("status"), std::string::npos) << e.what();
+    EXPECT_NE(exact.lastSolve().status, 0);
+  }
+  // The consistent version (more rows than cells, one dependent) solves in both forms.
+  for (Eq eq : {Eq::Exact, Eq::Elastic}) {
+    QpDecoder qp(GridShape{1, 2}, 0.5, withEquality(eq));
+    qp.addDirect(0, 0.2, 1e-9);
+    qp.addDirect(1, 0.4, 1e-9);
+    qp.addAverage({0, 1}, 0.3, 1e-9);
+    const std::vector<double> y = qp.projectedMean();
+    EXPECT_NEAR(y[0], 0.2, 1e-6);
+    EXPECT_NEAR(y[1], 0.4, 1e-6);
+  }
+  QpDecoder elastic(GridShape{1, 2}, 0.5);
+  feedRows(elastic);
+  const std::vector<double> x = elastic.projectedMean();
+  // min (x0 - 0.2)^2 + (x1 - 0.4)^2 + ((x0 + x1) / 2 - 0.31)^2: both move up by 0.01 / 3.
+  EXPECT_NEAR(x[0], 0.2 + 0.01 / 3.0, 1e-6);
+  EXPECT_NEAR(x[1], 0.4 + 0.01 / 3.0, 1e-6);
+}
+
 // ----------------------------------------------------------------------------------------------
 // (c) The real codebook: all 16 templates at one position and some at neighbouring positions,
 // the Actor's repeated direct readings of a window inside, repeated abstractions. Many rows are
