@@ -56,8 +56,6 @@ int run(const app::RunOptions& options) {
 
   io::RunOutput output;
   output.scenarioName = scenario.name;
-  output.actorStart = scenario.actor.start;
-  output.goal = scenario.actor.goal;
   int rejected = 0, timeouts = 0;
 
   // The Sensor's side of the conversation; none in U.

@@ -55,8 +55,6 @@ int main(int argc, char** argv) {
     output.finalEstimate = result.finalEstimate;
     output.actorTraversed = result.actorTraversed;
     output.sensorPositions = result.sensorPositions;
-    output.actorStart = loaded.scenario.actor.start;
-    output.goal = loaded.scenario.actor.goal;
     io::writeRunOutput(outDir, loaded.map.shape(), output);
     std::cout << "mapcomm-simulate: " << toString(f) << " seed " << seed << ": " << output.summary.steps << " steps, "
               << (output.summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "

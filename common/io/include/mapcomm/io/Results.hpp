@@ -16,8 +16,6 @@ struct RunOutput {
   std::vector<double> finalEstimate;  // projected, row-major
   std::vector<int> actorTraversed;    // linear indices of the cells the Actor entered
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
-  Cell actorStart;
-  Cell goal;
 };
 
 /// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv and final_map.png.
