@@ -15,6 +15,7 @@
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/Handshake.hpp"
 #ifdef MAPCOMM_HAVE_QP
 #include "mapcomm/qp/QpDecoder.hpp"
 #endif
@@ -35,17 +36,6 @@ DecoderFactory decoderFor(const Scenario& scenario) {
 #endif
 }
 
-transport::HelloInfo helloFor(const io::LoadedScenario& loaded, const app::RunOptions& options) {
-  transport::HelloInfo hello;
-  hello.role = "actor";
-  hello.scenarioName = loaded.scenario.name;
-  hello.scenarioHash = loaded.hash;
-  hello.framework = toString(options.framework);
-  hello.seed = options.seed;
-  hello.sessionNonce = std::random_device{}();
-  return hello;
-}
-
 int run(const app::RunOptions& options) {
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
@@ -64,29 +54,18 @@ int run(const app::RunOptions& options) {
   if (options.framework != Framework::Uninformed) {
     session = std::make_unique<transport::DdsSession>(
         transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers}));
-    const transport::HelloInfo mine = helloFor(loaded, options);
-    session->sendHello(mine);
-    transport::HelloInfo peer;
-    const auto handshakeDeadline = steady_clock::now() + duration<double>(options.handshakeTimeoutSeconds);
-    while (!app::stopRequested() && steady_clock::now() < handshakeDeadline) {
-      const transport::ReceiveStatus status = session->receiveHello(peer, kPollInterval);
-      if (status.code == transport::ReceiveCode::Timeout) continue;
-      if (!status.ok()) {
-        ++rejected;
-        app::logWarn("rejected a hello sample: " + status.error);
-        continue;
-      }
-      if (auto refusal = transport::checkPeer(mine, peer)) {
-        app::logError("refusing the Sensor: " + *refusal);
-        session->flush(milliseconds(2000));  // let the Sensor receive our hello and refuse too
-        return 2;
-      }
-      sensorAlive = session->waitForMatch(duration_cast<milliseconds>(handshakeDeadline - steady_clock::now()));
-      break;
+    const transport::HandshakeResult hello = transport::handshake(
+        *session, transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed), duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)),
+        app::stopRequested);
+    rejected += hello.malformedHellos;
+    if (hello.outcome == transport::HandshakeOutcome::Refused) {
+      app::logError("refusing the Sensor: " + hello.refusal);
+      return 2;
     }
+    sensorAlive = hello.outcome == transport::HandshakeOutcome::Accepted;
     if (sensorAlive) {
-      app::logInfo("Sensor found (scenario '" + peer.scenarioName + "', framework " + peer.framework + ")");
-    } else if (!app::stopRequested()) {
+      app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework + ")");
+    } else if (hello.outcome == transport::HandshakeOutcome::NoPeer) {
       ++timeouts;
       app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
                    " s: continuing uninformed");

@@ -19,6 +19,7 @@
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/Handshake.hpp"
 
 using namespace mapcomm;
 using namespace std::chrono;
@@ -69,42 +70,28 @@ int run(const app::RunOptions& options) {
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
   transport::DdsSession session(transport::Role::Sensor,
                                 transport::resolveDdsConfig({options.domain, options.profile, options.peers}));
-  transport::HelloInfo mine;
-  mine.role = "sensor";
-  mine.scenarioName = scenario.name;
-  mine.scenarioHash = loaded.hash;
-  mine.framework = toString(options.framework);
-  mine.seed = options.seed;
-  mine.sessionNonce = std::random_device{}();
-  session.sendHello(mine);
-
+  const transport::HelloInfo mine =
+      transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed);
   int rejected = 0;
   std::vector<SensorStep> steps;
-  transport::HelloInfo peer;
-  bool found = false;
-  const auto handshakeDeadline = steady_clock::now() + duration<double>(options.handshakeTimeoutSeconds);
-  while (!found && !app::stopRequested() && steady_clock::now() < handshakeDeadline) {
-    const transport::ReceiveStatus status = session.receiveHello(peer, kPollInterval);
-    if (status.code == transport::ReceiveCode::Timeout) continue;
-    if (!status.ok()) {
-      ++rejected;
-      continue;
-    }
-    if (auto refusal = transport::checkPeer(mine, peer)) {
-      app::logError("refusing the Actor: " + *refusal);
-      session.flush(milliseconds(2000));  // let the Actor receive our hello and refuse too
+  const transport::HandshakeResult hello = transport::handshake(
+      session, mine, duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)), app::stopRequested);
+  rejected += hello.malformedHellos;
+  switch (hello.outcome) {
+    case transport::HandshakeOutcome::Accepted:
+      break;
+    case transport::HandshakeOutcome::Refused:
+      app::logError("refusing the Actor: " + hello.refusal);
       writeSensorOutput(options.outDir, steps, rejected, false, mine.framework, options.seed);
       return 2;
-    }
-    found = true;
+    case transport::HandshakeOutcome::Stopped:
+      writeSensorOutput(options.outDir, steps, rejected, false, mine.framework, options.seed);
+      return 130;
+    case transport::HandshakeOutcome::NoPeer:
+      writeSensorOutput(options.outDir, steps, rejected, true, mine.framework, options.seed);
+      app::logError("no Actor answered within " + std::to_string(options.handshakeTimeoutSeconds) + " s");
+      return 3;
   }
-  if (!found) {
-    writeSensorOutput(options.outDir, steps, rejected, !app::stopRequested(), mine.framework, options.seed);
-    if (app::stopRequested()) return 130;
-    app::logError("no Actor answered within " + std::to_string(options.handshakeTimeoutSeconds) + " s");
-    return 3;
-  }
-  session.waitForMatch(duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)));
   app::logInfo("Actor found; flying " + std::to_string(sensor.horizon()) + " steps");
 
   const auto peerTimeout = duration_cast<milliseconds>(duration<double>(options.peerTimeoutSeconds));

@@ -4,6 +4,7 @@ include(GNUInstallDirs)
 add_library(mapcomm_transport
   src/DdsConfig.cpp
   src/DdsSession.cpp
+  src/Handshake.cpp
   src/Hello.cpp
   src/WireCodec.cpp
 )

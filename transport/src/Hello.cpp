@@ -1,8 +1,15 @@
 #include "mapcomm/transport/Hello.hpp"
 
+
+#include <random>
 #include <sstream>
 
 namespace mapcomm::transport {
+
+HelloInfo makeHello(const std::string& role, const std::string& scenarioName, std::uint64_t scenarioHash,
+                    const std::string& framework, std::uint32_t seed) {
+  return HelloInfo{role, scenarioName, scenarioHash, framework, seed, std::random_device{}()};
+}
 
 std::optional<std::string> checkPeer(const HelloInfo& mine, const HelloInfo& peer) {
   if (peer.scenarioHash != mine.scenarioHash) {

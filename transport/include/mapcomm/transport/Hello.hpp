@@ -24,6 +24,10 @@ struct HelloInfo {
   bool operator!=(const HelloInfo& o) const { return !(*this == o); }
 };
 
+/// Our hello for a run, with a fresh random session nonce.
+HelloInfo makeHello(const std::string& role, const std::string& scenarioName, std::uint64_t scenarioHash,
+                    const std::string& framework, std::uint32_t seed);
+
 /// Decides whether `peer` may be talked to. Returns a refusal message naming both values if the
 /// scenario hashes differ, the frameworks differ, or both sides claim the same role; nothing if
 /// the peer is acceptable.
