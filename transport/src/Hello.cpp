@@ -1,6 +1,5 @@
 #include "mapcomm/transport/Hello.hpp"
 
-
 #include <random>
 #include <sstream>
 
