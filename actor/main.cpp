@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
     const app::RunOptions options = app::parseRunOptions(argc, argv, "mapcomm-actor");
     app::setLog("mapcomm-actor", app::parseLogLevel(options.logLevel));
     app::installStopHandlers();
+    app::keepFreedMemory();
     return run(options);
   } catch (const std::exception& e) {
     app::setLog("mapcomm-actor", app::LogLevel::Error);

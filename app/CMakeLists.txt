@@ -1,5 +1,6 @@
 # What the two programs and the launcher share: the command line, logging, stop signals.
 add_library(mapcomm_app
+  src/Allocator.cpp
   src/Log.cpp
   src/RunOptions.cpp
   src/StopSignal.cpp

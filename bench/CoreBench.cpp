@@ -10,6 +10,7 @@
 #include <chrono>
 
 #include "DenseKalman.hpp"
+#include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/Abstraction.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
@@ -81,7 +82,7 @@ void DenseVersusFast(benchmark::State& state) {
   const bool runDense = state.range(1) != 2, runFast = state.range(1) != 1;
   const GridShape grid{side, side};
   const Codebook book = Codebook::load(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/templates/sensor15x15-16.txt");
-  const int steps = side - 16;
+  const int steps = 20;  // each dense scalar update costs O(N^2): keep the reference affordable
   double denseSeconds = 0, fastSeconds = 0, maxDifference = 0;
   for (auto _ : state) {
     testing::DenseKalman dense(runDense ? grid.cellCount() : 1, 0.2);
@@ -114,8 +115,15 @@ void DenseVersusFast(benchmark::State& state) {
   state.counters["max_mean_difference"] = maxDifference;
   state.counters["peak_rss_mb"] = peakRssMb();
 }
-BENCHMARK(DenseVersusFast)->ArgsProduct({{64, 96}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(DenseVersusFast)->ArgsProduct({{48, 64}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  mapcomm::app::keepFreedMemory();  // as the programs do
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

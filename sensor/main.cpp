@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -154,6 +155,7 @@ int main(int argc, char** argv) {
     const app::RunOptions options = app::parseRunOptions(argc, argv, "mapcomm-sensor");
     app::setLog("mapcomm-sensor", app::parseLogLevel(options.logLevel));
     app::installStopHandlers();
+    app::keepFreedMemory();
     return run(options);
   } catch (const std::exception& e) {
     app::logError(e.what());

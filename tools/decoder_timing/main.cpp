@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/core/MapEstimator.hpp"
 #include "mapcomm/core/RunSummary.hpp"
@@ -353,6 +354,7 @@ void printTable(const std::vector<Row>& rows, const std::vector<int>& horizons) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  mapcomm::app::keepFreedMemory();  // as the programs do, for both decoders
   CLI::App cli{"mapcomm-decoder-timing: Actor decoder time vs the Sensor horizon T^S, Kalman vs the QP baseline"};
   std::string scenarioFile, horizonsText, outDir, decodersText = "kalman,qp";
   long long seed = 1;

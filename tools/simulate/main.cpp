@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   try {
     app::setLog("mapcomm-simulate", app::parseLogLevel(logLevel));
+    app::keepFreedMemory();
     if (seed < 0 || seed > 4294967295LL) throw std::invalid_argument("--seed must be in 0..4294967295");
     const Framework f = parseFramework(framework);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
