@@ -1,6 +1,2 @@
 add_executable(mapcomm-actor main.cpp)
 target_link_libraries(mapcomm-actor PRIVATE mapcomm_app mapcomm_transport)
-if(TARGET mapcomm_qp)
-  target_link_libraries(mapcomm-actor PRIVATE mapcomm_qp)
-  target_compile_definitions(mapcomm-actor PRIVATE MAPCOMM_HAVE_QP=1)
-endif()

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "mapcomm/app/Allocator.hpp"
+#include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -17,9 +18,6 @@
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/Handshake.hpp"
-#ifdef MAPCOMM_HAVE_QP
-#include "mapcomm/qp/QpDecoder.hpp"
-#endif
 
 using namespace mapcomm;
 using namespace std::chrono;
@@ -28,20 +26,11 @@ namespace {
 
 constexpr milliseconds kPollInterval{200};
 
-DecoderFactory decoderFor(const Scenario& scenario) {
-  if (scenario.decoder == "kalman") return kalmanDecoderFactory();
-#ifdef MAPCOMM_HAVE_QP
-  return qpDecoderFactory();
-#else
-  throw std::invalid_argument(scenario.sourceFile + ": decoder 'qp' needs a build with Ipopt (coinor-libipopt-dev)");
-#endif
-}
-
 int run(const app::RunOptions& options) {
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
-  ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, decoderFor(scenario));
+  ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
   const int horizon = scenario.sensor.horizon;
   const auto stepTimeout = duration_cast<milliseconds>(duration<double>(scenario.channel.timeoutSeconds));
 

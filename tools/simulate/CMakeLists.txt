@@ -1,6 +1,2 @@
 add_executable(mapcomm-simulate main.cpp)
 target_link_libraries(mapcomm-simulate PRIVATE mapcomm_app mapcomm_transport)
-if(TARGET mapcomm_qp)
-  target_link_libraries(mapcomm-simulate PRIVATE mapcomm_qp)
-  target_compile_definitions(mapcomm-simulate PRIVATE MAPCOMM_HAVE_QP=1)
-endif()

@@ -4,14 +4,12 @@
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
+#include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
-#ifdef MAPCOMM_HAVE_QP
-#include "mapcomm/qp/QpDecoder.hpp"
-#endif
 
 using namespace mapcomm;
 
@@ -33,16 +31,8 @@ int main(int argc, char** argv) {
     if (seed < 0 || seed > 4294967295LL) throw std::invalid_argument("--seed must be in 0..4294967295");
     const Framework f = parseFramework(framework);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
-    DecoderFactory decoder = kalmanDecoderFactory();
-    if (loaded.scenario.decoder == "qp") {
-#ifdef MAPCOMM_HAVE_QP
-      decoder = qpDecoderFactory();
-#else
-      throw std::invalid_argument(scenarioFile + ": decoder 'qp' needs a build with Ipopt (coinor-libipopt-dev)");
-#endif
-    }
     InProcessResult result =
-        runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, static_cast<std::uint64_t>(seed), decoder);
+        runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, static_cast<std::uint64_t>(seed), app::decoderFactoryFor(loaded.scenario));
     for (StepRecord& step : result.steps) {
       if (!step.informed) continue;
       msg::Abstraction sample;

@@ -1,0 +1,20 @@
+#include "mapcomm/app/DecoderChoice.hpp"
+
+#include <stdexcept>
+
+#ifdef MAPCOMM_HAVE_QP
+#include "mapcomm/qp/QpDecoder.hpp"
+#endif
+
+namespace mapcomm::app {
+
+DecoderFactory decoderFactoryFor(const Scenario& scenario) {
+  if (scenario.decoder != "qp") return kalmanDecoderFactory();
+#ifdef MAPCOMM_HAVE_QP
+  return qpDecoderFactory();
+#else
+  throw std::invalid_argument(scenario.sourceFile + ": decoder 'qp' needs a build with Ipopt (coinor-libipopt-dev)");
+#endif
+}
+
+}  // namespace mapcomm::app
