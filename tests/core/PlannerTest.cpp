@@ -111,5 +111,21 @@ TEST(PathWeightsTest, DistanceTransformEqualsTheDirectFormula) {
   EXPECT_THROW(pathWeights(GridShape{3, 3}, {1}, 0.0), std::invalid_argument);
 }
 
+TEST(PathWeightsTest, OneConverterReusedAcrossPathsEqualsTheDirectFormula) {
+  const GridShape grid{23, 31};
+  PathConverter converter(grid, 6.5);
+  std::mt19937_64 rng(99);
+  std::uniform_int_distribution<int> cell(0, grid.cellCount() - 1), count(1, 9);
+  for (int trial = 0; trial < 8; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    std::vector<int> path;
+    for (int i = count(rng); i > 0; --i) path.push_back(cell(rng));
+    const std::vector<double>& fast = converter.weights(path);
+    const std::vector<double> direct = pathWeightsDirect(grid, path, 6.5);
+    for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast[static_cast<std::size_t>(j)], direct[static_cast<std::size_t>(j)], 1e-12);
+  }
+  EXPECT_EQ(converter.weights({}), std::vector<double>(static_cast<std::size_t>(grid.cellCount()), 0.0));
+}
+
 }  // namespace
 }  // namespace mapcomm
