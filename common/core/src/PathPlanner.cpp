@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <limits>
-#include <queue>
 #include <stdexcept>
 #include <utility>
 

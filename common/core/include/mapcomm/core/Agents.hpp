@@ -102,7 +102,6 @@ class ActorAgent {
   bool done_ = false;
   bool reachedGoal_ = false;
   StepRecord current_;
-  std::chrono::steady_clock::time_point measureStart_;
 };
 
 class SensorAgent {
