@@ -69,6 +69,17 @@ PathConverter::PathConverter(const GridShape& grid, double sigma) : grid_(grid) 
   breaks_.resize(longest + 1);
 }
 
+void PathConverter::transformLines(int lines, int length, int lineStride, int cellStride) {
+  line_.resize(static_cast<std::size_t>(length));
+  lineOut_.resize(static_cast<std::size_t>(length));
+  for (int l = 0; l < lines; ++l) {
+    const std::size_t first = static_cast<std::size_t>(l) * static_cast<std::size_t>(lineStride);
+    for (int i = 0; i < length; ++i) line_[static_cast<std::size_t>(i)] = squared_[first + static_cast<std::size_t>(i * cellStride)];
+    distanceTransform1d(line_, lineOut_, sites_, breaks_);
+    for (int i = 0; i < length; ++i) squared_[first + static_cast<std::size_t>(i * cellStride)] = lineOut_[static_cast<std::size_t>(i)];
+  }
+}
+
 const std::vector<double>& PathConverter::weights(const std::vector<int>& path) {
   if (path.empty()) {
     std::fill(weights_.begin(), weights_.end(), 0.0);
@@ -77,21 +88,9 @@ const std::vector<double>& PathConverter::weights(const std::vector<int>& path) 
   const double inf = std::numeric_limits<double>::infinity();
   std::fill(squared_.begin(), squared_.end(), inf);
   for (int cell : path) squared_[static_cast<std::size_t>(cell)] = 0.0;
-  // Columns first, then rows (the transform is separable).
-  line_.resize(static_cast<std::size_t>(grid_.rows));
-  lineOut_.resize(static_cast<std::size_t>(grid_.rows));
-  for (int c = 0; c < grid_.cols; ++c) {
-    for (int r = 0; r < grid_.rows; ++r) line_[static_cast<std::size_t>(r)] = squared_[static_cast<std::size_t>(r * grid_.cols + c)];
-    distanceTransform1d(line_, lineOut_, sites_, breaks_);
-    for (int r = 0; r < grid_.rows; ++r) squared_[static_cast<std::size_t>(r * grid_.cols + c)] = lineOut_[static_cast<std::size_t>(r)];
-  }
-  line_.resize(static_cast<std::size_t>(grid_.cols));
-  lineOut_.resize(static_cast<std::size_t>(grid_.cols));
-  for (int r = 0; r < grid_.rows; ++r) {
-    for (int c = 0; c < grid_.cols; ++c) line_[static_cast<std::size_t>(c)] = squared_[static_cast<std::size_t>(r * grid_.cols + c)];
-    distanceTransform1d(line_, lineOut_, sites_, breaks_);
-    for (int c = 0; c < grid_.cols; ++c) squared_[static_cast<std::size_t>(r * grid_.cols + c)] = lineOut_[static_cast<std::size_t>(c)];
-  }
+  // The transform is separable: every column, then every row.
+  transformLines(grid_.cols, grid_.rows, 1, grid_.cols);
+  transformLines(grid_.rows, grid_.cols, grid_.cols, 1);
   // Squared distances between grid cells are integers, exact in double: look them up.
   for (std::size_t j = 0; j < weights_.size(); ++j) weights_[j] = table_[static_cast<std::size_t>(squared_[j])];
   return weights_;

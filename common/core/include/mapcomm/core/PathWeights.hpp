@@ -23,6 +23,10 @@ class PathConverter {
   const std::vector<double>& weights(const std::vector<int>& path);
 
  private:
+  /// 1-D squared distance transform of `lines` lines of `length` cells each, in place in
+  /// squared_; line l starts at cell l * lineStride, its cells are cellStride apart.
+  void transformLines(int lines, int length, int lineStride, int cellStride);
+
   GridShape grid_;
   std::vector<double> table_;    // by squared distance
   std::vector<double> squared_;  // per cell
