@@ -1,12 +1,12 @@
 // mapcomm-actor: the rover. Measures its window, sends its plan to the Sensor, fuses the
 // Sensor's abstraction, replans and moves, one step at a time (the paper's Fig. 3), until it
 // reaches the goal or its step limit. Continues uninformed if the Sensor is absent or silent.
+// The exchange with the Sensor is stop-and-wait with resends (docs/protocol.md).
 //
 // Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
 //             2 bad input or refused peer, 130 stopped by SIGINT/SIGTERM (results written).
 #include <chrono>
 #include <iostream>
-#include <random>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
@@ -24,73 +24,127 @@ using namespace std::chrono;
 
 namespace {
 
-constexpr milliseconds kPollInterval{200};
+using transport::ReceiveCode;
+using transport::Wait;
+
+milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
+
+// The Actor's side of the conversation with its Sensor.
+class SensorLink {
+ public:
+  SensorLink(transport::DdsSession& session, const ChannelParams& channel, RunSummary& counters)
+      : session_(session), resend_(toMilliseconds(channel.resendSeconds)), timeout_(toMilliseconds(channel.timeoutSeconds)),
+        counters_(counters) {}
+
+  /// Sends the plan (again every channel.resend) until the abstraction of its step arrives and
+  /// `apply` accepts it, for at most channel.timeout. False if none came (or a stop request).
+  template <typename Apply>
+  bool exchange(const PlanFrame& frame, Apply apply) {
+    const auto deadline = steady_clock::now() + timeout_;
+    bool first = true;
+    while (!app::stopRequested() && steady_clock::now() < deadline) {
+      session_.sendPlan(frame);
+      if (!first) ++counters_.planResends;
+      first = false;
+      const Wait wait{std::min(deadline, steady_clock::now() + resend_), app::stopRequested};
+      AbstractionPacket packet;
+      for (;;) {
+        const transport::ReceiveStatus status = session_.receiveAbstraction(packet, wait);
+        if (status.code == ReceiveCode::Timeout || status.code == ReceiveCode::Stopped) break;
+        if (status.code == ReceiveCode::Malformed) {
+          reject(frame.step, "a malformed abstraction sample: " + status.error);
+        } else if (packet.step < frame.step) {
+          ++counters_.duplicateSamples;  // a resend of an earlier step, already handled
+        } else if (packet.step > frame.step) {
+          reject(frame.step, "an abstraction for the future step " + std::to_string(packet.step));
+        } else if (auto rejection = apply(packet)) {
+          reject(frame.step, "an abstraction: " + rejection->reason);
+        } else {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  /// Tells the Sensor it is no longer needed and waits (bounded) for its "bye".
+  void farewell(const PlanFrame& frame) {
+    exchange(frame, [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
+      if (packet.isBye()) return std::nullopt;
+      return Rejection{"expected the Sensor's bye"};
+    });
+  }
+
+ private:
+  void reject(std::uint32_t step, const std::string& what) {
+    ++counters_.rejectedSamples;
+    app::logWarn("step " + std::to_string(step) + ": rejected " + what);
+  }
+
+  transport::DdsSession& session_;
+  milliseconds resend_, timeout_;
+  RunSummary& counters_;
+};
 
 int run(const app::RunOptions& options) {
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
   ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
-  const int horizon = scenario.sensor.horizon;
-  const auto stepTimeout = duration_cast<milliseconds>(duration<double>(scenario.channel.timeoutSeconds));
+  const std::uint32_t horizon = static_cast<std::uint32_t>(scenario.sensor.horizon);
 
   io::RunOutput output;
   output.scenarioName = scenario.name;
-  int rejected = 0, timeouts = 0;
+  RunSummary counters;
 
   // The Sensor's side of the conversation; none in U.
   std::unique_ptr<transport::DdsSession> session;
+  std::unique_ptr<SensorLink> link;
   bool sensorAlive = false;
+  std::optional<std::uint32_t> sensorSeed;
   if (options.framework != Framework::Uninformed) {
     session = std::make_unique<transport::DdsSession>(
         transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers}));
     const transport::HandshakeResult hello = transport::handshake(
-        *session, transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed), duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)),
-        app::stopRequested);
-    rejected += hello.malformedHellos;
+        *session,
+        transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session),
+        Wait::atMost(toMilliseconds(options.handshakeTimeoutSeconds), app::stopRequested));
+    counters.rejectedSamples += hello.malformedHellos;
     if (hello.outcome == transport::HandshakeOutcome::Refused) {
       app::logError("refusing the Sensor: " + hello.refusal);
       return 2;
     }
     sensorAlive = hello.outcome == transport::HandshakeOutcome::Accepted;
     if (sensorAlive) {
-      app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework + ")");
+      sensorSeed = hello.peer.seed;
+      app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework +
+                   ", session " + std::to_string(hello.session) + ")");
+      if (options.waitForReaders > 1 &&
+          !session->waitForReaders(options.waitForReaders, Wait::atMost(toMilliseconds(options.handshakeTimeoutSeconds), app::stopRequested)))
+        app::logWarn("fewer than " + std::to_string(options.waitForReaders) + " readers of the plan topic matched; going on");
+      link = std::make_unique<SensorLink>(*session, scenario.channel, counters);
     } else if (hello.outcome == transport::HandshakeOutcome::NoPeer) {
-      ++timeouts;
+      ++counters.sensorTimeouts;
       app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
                    " s: continuing uninformed");
     }
   }
 
   while (!actor.done() && !app::stopRequested()) {
+    if (sensorAlive && static_cast<std::uint32_t>(actor.step()) >= horizon) {
+      link->farewell(actor.encodePlan(actor.finishedPacket()));  // past the Sensor's horizon
+      sensorAlive = false;
+    }
     const PlanPacket plan = actor.beginStep();
     std::size_t serialized = 0;
-    if (sensorAlive && static_cast<int>(plan.step) < horizon) {
-      session->sendPlan(plan);
-      const auto deadline = steady_clock::now() + stepTimeout;
-      bool applied = false;
-      while (!applied && !app::stopRequested()) {
-        const auto left = duration_cast<milliseconds>(deadline - steady_clock::now());
-        if (left.count() <= 0) break;
-        AbstractionPacket packet;
-        // Short waits, so that a stop signal is noticed within kPollInterval.
-        const transport::ReceiveStatus status = session->receiveAbstraction(packet, std::min(left, kPollInterval), grid);
-        if (status.code == transport::ReceiveCode::Timeout) continue;
-        if (!status.ok()) {
-          ++rejected;
-          app::logWarn("step " + std::to_string(plan.step) + ": rejected a malformed abstraction sample: " + status.error);
-          continue;
-        }
-        if (auto rejection = actor.applyAbstraction(packet)) {
-          ++rejected;
-          app::logWarn("step " + std::to_string(plan.step) + ": rejected an abstraction: " + rejection->reason);
-          continue;
-        }
-        applied = true;
+    if (sensorAlive) {
+      const bool applied = link->exchange(actor.encodePlan(plan), [&](const AbstractionPacket& packet) {
+        return actor.applyAbstraction(packet);
+      });
+      if (applied) {
         serialized = session->lastReceivedAbstractionBytes();
-      }
-      if (!applied && !app::stopRequested()) {
-        ++timeouts;
+      } else if (!app::stopRequested()) {
+        ++counters.sensorTimeouts;
         sensorAlive = false;
         app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within " +
                      std::to_string(scenario.channel.timeoutSeconds) + " s: the Sensor is silent, continuing uninformed");
@@ -103,15 +157,16 @@ int run(const app::RunOptions& options) {
     app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));
   }
-  if (sensorAlive) {
-    session->sendPlan(actor.finishedPacket());  // tells the Sensor to stop early if it is still flying
-    session->flush(milliseconds(2000));
-  }
+  if (sensorAlive) link->farewell(actor.encodePlan(actor.finishedPacket()));  // the Sensor may stop early
 
   const bool interrupted = app::stopRequested() && !actor.done();
   output.summary = summarise(output.steps, toString(options.framework), options.seed, actor.reachedGoal(), actor.accumulatedCost());
-  output.summary.rejectedSamples = rejected;
-  output.summary.sensorTimeouts = timeouts;
+  output.summary.rejectedSamples = counters.rejectedSamples;
+  output.summary.duplicateSamples = counters.duplicateSamples;
+  output.summary.planResends = counters.planResends;
+  output.summary.sensorTimeouts = counters.sensorTimeouts;
+  output.summary.foreignSamples = session ? session->foreignSamples() : 0;
+  output.sensorSeed = sensorSeed;
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
   io::writeRunOutput(options.outDir, grid, output);

@@ -10,6 +10,7 @@ add_library(mapcomm_core
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp
   core/src/PathWeights.cpp
+  core/src/PlanCoding.cpp
   core/src/Quantizer.cpp
   core/src/RunSummary.cpp
   core/src/Scenario.cpp

@@ -1,6 +1,7 @@
 // mapcomm-sensor: the drone. Flies its known lawnmower path; each step it waits for the
-// Actor's plan, updates its mirror of the Actor's estimate, selects the abstraction of its
-// window (AS) or sends it at full resolution (FI), until its horizon T^S or the Actor finishes.
+// Actor's plan, updates its mirror of the Actor's estimate with the abstraction that plan
+// acknowledges, selects the abstraction of its window (AS) or sends it at full resolution (FI),
+// until its horizon T^S or the Actor finishes. Stop-and-wait with resends (docs/protocol.md).
 //
 // Exit codes: 0 done, 2 bad input or refused peer, 3 lost the Actor (no plan within
 //             --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written).
@@ -8,7 +9,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <random>
 #include <sstream>
 
 #include "mapcomm/app/Allocator.hpp"
@@ -27,7 +27,10 @@ using namespace std::chrono;
 
 namespace {
 
-constexpr milliseconds kPollInterval{200};
+using transport::ReceiveCode;
+using transport::Wait;
+
+milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
 
 struct SensorStep {
   std::uint32_t step;
@@ -39,8 +42,14 @@ struct SensorStep {
   std::vector<double> costs;
 };
 
-void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>& steps, int rejected, bool lostActor,
-                       const std::string& framework, std::uint32_t seed) {
+struct SensorCounters {
+  int rejected = 0;
+  int duplicates = 0;
+  int resends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
+};
+
+void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>& steps, const SensorCounters& counters,
+                       int foreign, bool lostActor, const std::string& framework, std::uint32_t seed) {
   std::filesystem::create_directories(folder);
   std::ostringstream csv;
   csv << std::setprecision(10) << "step,sensor_row,sensor_col,theta,payload_bytes,serialized_bytes,encoder_ms,costs\n";
@@ -56,9 +65,10 @@ void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>&
   const Percentiles p = percentiles(encoder);
   std::ostringstream json;
   json << std::setprecision(10) << "{\n  \"framework\": \"" << framework << "\",\n  \"seed\": " << seed
-       << ",\n  \"messages_sent\": " << steps.size() << ",\n  \"rejected_samples\": " << rejected
-       << ",\n  \"lost_actor\": " << (lostActor ? "true" : "false") << ",\n  \"encoder_ms\": {\"p50\": " << p.p50
-       << ", \"p99\": " << p.p99 << "}\n}\n";
+       << ",\n  \"messages_sent\": " << steps.size() << ",\n  \"rejected_samples\": " << counters.rejected
+       << ",\n  \"duplicate_samples\": " << counters.duplicates << ",\n  \"abstraction_resends\": " << counters.resends
+       << ",\n  \"foreign_samples\": " << foreign << ",\n  \"lost_actor\": " << (lostActor ? "true" : "false")
+       << ",\n  \"encoder_ms\": {\"p50\": " << p.p50 << ", \"p99\": " << p.p99 << "}\n}\n";
   io::writeFileAtomically((std::filesystem::path(folder) / "sensor_summary.json").string(), json.str());
 }
 
@@ -67,84 +77,126 @@ int run(const app::RunOptions& options) {
     throw std::invalid_argument("--framework u runs no Sensor (start only mapcomm-actor)");
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
-  const GridShape grid = loaded.map.shape();
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
   transport::DdsSession session(transport::Role::Sensor,
                                 transport::resolveDdsConfig({options.domain, options.profile, options.peers}));
   const transport::HelloInfo mine =
-      transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed);
-  int rejected = 0;
+      transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
+  SensorCounters counters;
   std::vector<SensorStep> steps;
-  const transport::HandshakeResult hello = transport::handshake(
-      session, mine, duration_cast<milliseconds>(duration<double>(options.handshakeTimeoutSeconds)), app::stopRequested);
-  rejected += hello.malformedHellos;
+  const milliseconds handshakeTimeout = toMilliseconds(options.handshakeTimeoutSeconds);
+  const transport::HandshakeResult hello =
+      transport::handshake(session, mine, Wait::atMost(handshakeTimeout, app::stopRequested));
+  counters.rejected += hello.malformedHellos;
+  auto writeOutput = [&](bool lostActor) {
+    writeSensorOutput(options.outDir, steps, counters, session.foreignSamples(), lostActor, mine.framework, options.seed);
+  };
   switch (hello.outcome) {
     case transport::HandshakeOutcome::Accepted:
       break;
     case transport::HandshakeOutcome::Refused:
       app::logError("refusing the Actor: " + hello.refusal);
-      writeSensorOutput(options.outDir, steps, rejected, false, mine.framework, options.seed);
+      writeOutput(false);
       return 2;
     case transport::HandshakeOutcome::Stopped:
-      writeSensorOutput(options.outDir, steps, rejected, false, mine.framework, options.seed);
+      writeOutput(false);
       return 130;
     case transport::HandshakeOutcome::NoPeer:
-      writeSensorOutput(options.outDir, steps, rejected, true, mine.framework, options.seed);
+      writeOutput(true);
       app::logError("no Actor answered within " + std::to_string(options.handshakeTimeoutSeconds) + " s");
       return 3;
   }
-  app::logInfo("Actor found; flying " + std::to_string(sensor.horizon()) + " steps");
+  app::logInfo("Actor found (session " + std::to_string(hello.session) + "); flying " + std::to_string(sensor.horizon()) +
+               " steps");
+  if (options.waitForReaders > 1 && !session.waitForReaders(options.waitForReaders, Wait::atMost(handshakeTimeout, app::stopRequested)))
+    app::logWarn("fewer than " + std::to_string(options.waitForReaders) + " readers of the abstraction topic matched; going on");
 
-  const auto peerTimeout = duration_cast<milliseconds>(duration<double>(options.peerTimeoutSeconds));
-  std::uint32_t expected = 0;
-  bool lostActor = false, actorFinished = false;
+  const milliseconds peerTimeout = toMilliseconds(options.peerTimeoutSeconds);
+  const milliseconds resend = toMilliseconds(scenario.channel.resendSeconds);
+  const milliseconds farewellLinger = 4 * resend;  // after the finished plan: answer its resends
+  const std::uint32_t horizon = static_cast<std::uint32_t>(sensor.horizon());
+  std::uint32_t expected = 0;                // the next plan step to answer
+  std::optional<AbstractionPacket> answered; // the last abstraction sent, until acknowledged
+  milliseconds backstop = 2 * resend;        // doubles after each unprompted resend
+  auto resendAt = steady_clock::time_point::max();
   auto lastPlan = steady_clock::now();
-  while (expected < static_cast<std::uint32_t>(sensor.horizon()) && !app::stopRequested()) {
-    PlanPacket plan;
-    // Short waits, so that a stop signal is noticed within kPollInterval.
-    const transport::ReceiveStatus status = session.receivePlan(plan, grid, kPollInterval);
-    if (status.code == transport::ReceiveCode::Timeout) {
-      if (steady_clock::now() - lastPlan > peerTimeout) {
-        lostActor = true;
+  bool lostActor = false, actorFinished = false;
+  auto sendAbstraction = [&](const AbstractionPacket& packet) {
+    session.sendAbstraction(packet);
+    resendAt = steady_clock::now() + backstop;
+  };
+  while (!app::stopRequested()) {
+    PlanFrame frame;
+    // After the Actor's finished plan, linger only to answer its resends (our bye may be lost).
+    const auto idleLimit = lastPlan + (actorFinished ? farewellLinger : peerTimeout);
+    const transport::ReceiveStatus status = session.receivePlan(frame, Wait{std::min(resendAt, idleLimit), app::stopRequested});
+    if (status.code == ReceiveCode::Stopped) break;
+    if (status.code == ReceiveCode::Timeout) {
+      if (steady_clock::now() >= idleLimit) {
+        lostActor = !actorFinished;
         break;
+      }
+      if (answered && steady_clock::now() >= resendAt) {  // no plan acknowledged it: resend, less often each time
+        ++counters.resends;
+        backstop *= 2;
+        sendAbstraction(*answered);
       }
       continue;
     }
-    lastPlan = steady_clock::now();
-    if (!status.ok()) {
-      ++rejected;
-      app::logWarn("rejected a malformed plan sample: " + status.error);
-      continue;
-    }
-    if (plan.finished) {
-      actorFinished = true;
-      break;
-    }
-    if (auto problem = sensor.checkPlan(plan, expected)) {
-      ++rejected;
+    PlanPacket plan;
+    std::optional<Rejection> problem;
+    if (status.code == ReceiveCode::Malformed) problem = Rejection{status.error};
+    else problem = sensor.decodePlan(frame, plan);
+    if (problem) {
+      ++counters.rejected;
       app::logWarn("rejected a plan: " + problem->reason);
       continue;
     }
+    lastPlan = steady_clock::now();
+    if (plan.finished) {
+      session.sendAbstraction(AbstractionPacket{plan.step, {}});  // bye; again for every resent finished plan
+      actorFinished = true;
+      answered.reset();
+      continue;
+    }
+    if (actorFinished) continue;
+    if (answered && plan.step == answered->step) {  // our abstraction was lost: send it again as it was
+      ++counters.duplicates;
+      ++counters.resends;
+      sendAbstraction(*answered);
+      continue;
+    }
+    if (plan.step < expected) {
+      ++counters.duplicates;
+      continue;
+    }
+    if (plan.step > expected || plan.step >= horizon) {
+      ++counters.rejected;
+      app::logWarn("rejected a plan for step " + std::to_string(plan.step) + ": expected step " + std::to_string(expected) +
+                   " (horizon " + std::to_string(horizon) + ")");
+      continue;
+    }
     const AbstractionPacket packet = sensor.respond(plan);
-    session.sendAbstraction(packet);
-    steps.push_back(SensorStep{packet.step, packet.sensorPosition, sensor.lastTheta(), packet.payload.size(),
+    backstop = 2 * resend;
+    sendAbstraction(packet);
+    answered = packet;
+    steps.push_back(SensorStep{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     ++expected;
   }
-  session.flush(milliseconds(2000));
-  writeSensorOutput(options.outDir, steps, rejected, lostActor, mine.framework, options.seed);
+  writeOutput(lostActor && !actorFinished);
   if (app::stopRequested()) {
     std::cout << "mapcomm-sensor: interrupted after " << steps.size() << " abstractions" << std::endl;
     return 130;
   }
-  if (lostActor) {
+  if (lostActor && !actorFinished) {
     app::logError("lost the Actor: no plan for step " + std::to_string(expected) + " within " +
                   std::to_string(options.peerTimeoutSeconds) + " s");
     return 3;
   }
   std::cout << "mapcomm-sensor: done, framework " << mine.framework << ", seed " << options.seed << ": " << steps.size()
-            << " abstractions sent" << (actorFinished ? " (the Actor finished first)" : "") << ", rejected " << rejected
-            << "; results in " << options.outDir << std::endl;
+            << " abstractions sent, rejected " << counters.rejected << ", resent " << counters.resends << "; results in "
+            << options.outDir << std::endl;
   return 0;
 }
 
@@ -158,6 +210,7 @@ int main(int argc, char** argv) {
     app::keepFreedMemory();
     return run(options);
   } catch (const std::exception& e) {
+    app::setLog("mapcomm-sensor", app::LogLevel::Error);
     app::logError(e.what());
     return 2;
   }

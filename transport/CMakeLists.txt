@@ -6,10 +6,17 @@ add_library(mapcomm_transport
   src/DdsSession.cpp
   src/Handshake.cpp
   src/Hello.cpp
+  src/TopicProfiles.cpp
   src/WireCodec.cpp
 )
 target_include_directories(mapcomm_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core fastrtps)
+find_library(TINYXML2_LIBRARY NAMES tinyxml2 REQUIRED)
+target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core fastrtps PRIVATE ${TINYXML2_LIBRARY})
+
+# Test-only raw access to a session's writers (fault injection); never linked into the programs.
+add_library(mapcomm_transport_testing STATIC testing/DdsSessionTestAccess.cpp)
+target_include_directories(mapcomm_transport_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_link_libraries(mapcomm_transport_testing PUBLIC mapcomm_transport)
 
 # The default DDS profile: the source tree's copy (so build-tree programs need no installation),
 # else the installed copy (see install() below).
@@ -21,6 +28,7 @@ target_compile_definitions(mapcomm_transport PRIVATE
 
 install(FILES
   ${MAPCOMM_DDS_CONFIG_DIR}/loopback.xml
+  ${MAPCOMM_DDS_CONFIG_DIR}/loopback-reliable.xml
   ${MAPCOMM_DDS_CONFIG_DIR}/two-host.xml
   ${MAPCOMM_DDS_CONFIG_DIR}/shm.xml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mapcomm/dds)

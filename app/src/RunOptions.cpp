@@ -25,6 +25,10 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   cli.add_option("--log-level", options.logLevel, "error, warn, info or debug");
   cli.add_option("--handshake-timeout", options.handshakeTimeoutSeconds, "seconds to wait for the peer at start-up");
   cli.add_option("--peer-timeout", options.peerTimeoutSeconds, "Sensor: seconds without a plan before it gives up");
+  cli.add_option("--session", options.session, "pair only with a peer started with the same --session NAME");
+  cli.add_option("--wait-for-readers", options.waitForReaders,
+                 "before the first step, wait (up to --handshake-timeout) until each data writer has N readers: "
+                 "the peer plus N-1 monitors or recorders (default 1)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,6 +45,8 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (!peers.empty()) options.peers = peers;
   if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
   if (!(options.peerTimeoutSeconds > 0.0)) throw std::invalid_argument("--peer-timeout must be positive");
+  if (options.waitForReaders < 1 || options.waitForReaders > 64)
+    throw std::invalid_argument("--wait-for-readers must be in 1..64, got " + std::to_string(options.waitForReaders));
   return options;
 }
 

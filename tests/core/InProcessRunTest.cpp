@@ -92,11 +92,11 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
 
   AbstractionPacket shortPayload = good;
   shortPayload.payload.pop_back();
-  AbstractionPacket offMap = good;
-  offMap.sensorPosition = Cell{-1, 3};
+  AbstractionPacket longPayload = good;
+  longPayload.payload.push_back(0);
   AbstractionPacket wrongStep = good;
   wrongStep.step = 5;
-  for (const AbstractionPacket* p : {&shortPayload, &offMap, &wrongStep}) {
+  for (const AbstractionPacket* p : {&shortPayload, &longPayload, &wrongStep}) {
     EXPECT_TRUE(actor.applyAbstraction(*p).has_value());
     EXPECT_EQ(actor.decoder().projectedMean(), before);
   }
@@ -116,10 +116,14 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   AbstractionPacket outOfRange = good;
   outOfRange.payload.assign(bytesForBits(4 + 12), 0);
   outOfRange.payload[0] = 0x50;  // theta = 5
-  const auto rejection = decodeAbstraction(outOfRange, loaded.map.shape(), small, Framework::AbstractionSelection,
-                                           loaded.scenario.bits, decoded);
+  const auto rejection = decodeAbstraction(outOfRange, loaded.scenario.sensor.start, loaded.map.shape(), small,
+                                           Framework::AbstractionSelection, loaded.scenario.bits, decoded);
   ASSERT_TRUE(rejection.has_value());
   EXPECT_NE(rejection->reason.find("out of range"), std::string::npos);
+  const auto offMap = decodeAbstraction(good, Cell{-1, 3}, loaded.map.shape(), loaded.codebook,
+                                        Framework::AbstractionSelection, loaded.scenario.bits, decoded);
+  ASSERT_TRUE(offMap.has_value());
+  EXPECT_NE(offMap->reason.find("off the map"), std::string::npos);
 }
 
 }  // namespace

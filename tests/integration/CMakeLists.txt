@@ -1,6 +1,6 @@
 # System tests: the two executables over DDS on loopback (and across network namespaces).
 add_executable(mapcomm-fake-sensor FakeSensor.cpp)
-target_link_libraries(mapcomm-fake-sensor PRIVATE mapcomm_io mapcomm_transport)
+target_link_libraries(mapcomm-fake-sensor PRIVATE mapcomm_io mapcomm_transport_testing)
 set_target_properties(mapcomm-fake-sensor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 
 # A small scenario for the system tests, written by the same helper the unit tests use.

@@ -1,25 +1,27 @@
-// A test publisher that plays the Sensor (the real SensorAgent behind a real DdsSession) in one
-// of three modes:
+// A test publisher that plays the Sensor (the real SensorAgent behind a real DdsSession and the
+// real handshake) in one of three modes:
 //   inject N       every 5th step, before the valid abstraction, a template index out of range,
-//                  a payload length that does not match the template, a sensor position off the
-//                  map, a step out of order, and after it a duplicate; prints how many it
-//                  injected (the Actor must reject and count each and end as a clean run).
-//   die-after N    sends N abstractions, then kills itself with SIGKILL (a Sensor that crashes).
-//   pause-after N  sends N abstractions, then stays alive and silent until killed.
+//                  a payload length that does not match the template, a step from the future and
+//                  a sample with another session id; after it, a duplicate. Prints how many it
+//                  injected of each kind (the Actor must reject / ignore and count each, and end
+//                  as a clean run).
+//   die-after N    answers N plans, then kills itself with SIGKILL (a Sensor that crashes).
+//   pause-after N  answers N plans, then stays alive and silent until killed.
 #include <chrono>
 #include <csignal>
 #include <iostream>
 #include <thread>
-#include <random>
 
+#include "DdsSessionTestAccess.hpp"
 #include "mapcomm/core/Agents.hpp"
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
-#include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/Handshake.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 
 using namespace mapcomm;
 using namespace std::chrono;
+using transport::Wait;
 
 int main(int argc, char** argv) {
   if (argc < 6) {
@@ -36,25 +38,31 @@ int main(int argc, char** argv) {
   transport::DdsConfig config = transport::resolveDdsConfig({std::string(argv[3]), std::nullopt, std::nullopt});
   transport::DdsSession session(transport::Role::Sensor, config);
   SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, seed);
-  transport::HelloInfo hello{"sensor", loaded.scenario.name, loaded.hash, "as", seed, 7};
-  session.sendHello(hello);
-  transport::HelloInfo peer;
-  if (session.receiveHello(peer, seconds(30)).code != transport::ReceiveCode::Ok) return 3;
-  session.waitForMatch(seconds(30));
-  const GridShape grid = loaded.map.shape();
-  int injected = 0;
-  for (std::uint32_t step = 0; step < static_cast<std::uint32_t>(sensor.horizon());) {
+  const transport::HandshakeResult paired = transport::handshake(
+      session, transport::makeHello("sensor", loaded.scenario.name, loaded.hash, "as", seed), Wait::atMost(seconds(30)));
+  if (paired.outcome != transport::HandshakeOutcome::Accepted) return 3;
+  int rejectable = 0, duplicates = 0, foreign = 0;
+  std::optional<AbstractionPacket> answered;
+  for (;;) {
+    PlanFrame frame;
+    if (session.receivePlan(frame, Wait::atMost(seconds(30))).code != transport::ReceiveCode::Ok) return 3;
     PlanPacket plan;
-    const auto status = session.receivePlan(plan, grid, seconds(30));
-    if (status.code == transport::ReceiveCode::Timeout) return 3;
-    if (!status.ok() || plan.finished) break;
-    if (sensor.checkPlan(plan, step)) continue;
-    if (mode != "inject" && step == limit) {
+    if (sensor.decodePlan(frame, plan)) continue;
+    if (plan.finished) {
+      session.sendAbstraction(AbstractionPacket{plan.step, {}});
+      break;
+    }
+    if (answered && plan.step == answered->step) {
+      session.sendAbstraction(*answered);
+      continue;
+    }
+    if (plan.step >= static_cast<std::uint32_t>(sensor.horizon())) continue;
+    if (mode != "inject" && plan.step == limit) {
       if (mode == "die-after") std::raise(SIGKILL);
       std::this_thread::sleep_for(seconds(600));  // silent; the test kills it
     }
     const AbstractionPacket good = sensor.respond(plan);
-    const bool injectNow = mode == "inject" && step % 5 == 1;
+    const bool injectNow = mode == "inject" && plan.step % 5 == 1;
     if (injectNow) {
       AbstractionPacket bad = good;
       bad.payload.assign(bytesForBits(loaded.scenario.bits.index + loaded.scenario.bits.value), 0);
@@ -63,22 +71,21 @@ int main(int argc, char** argv) {
       bad = good;
       bad.payload.push_back(0);  // one byte too long for its template
       session.sendAbstraction(bad);
-      msg::Abstraction offMap = transport::toWire(good);
-      offMap.sensor_row(static_cast<std::uint16_t>(grid.rows + 3));
-      session.writeRawAbstraction(offMap);
       bad = good;
-      bad.step = step + 7;  // out of order
+      bad.step = plan.step + 7;  // from the future
       session.sendAbstraction(bad);
-      injected += 4;
+      rejectable += 3;
+      transport::DdsSessionTestAccess::writeRawAbstraction(session, transport::toWire(paired.session ^ 0x5a5a5a5au, good));
+      ++foreign;
     }
     session.sendAbstraction(good);
+    answered = good;
     if (injectNow) {
-      session.sendAbstraction(good);  // duplicate, after the Actor applied the original
-      ++injected;
+      std::this_thread::sleep_for(milliseconds(20));  // after the Actor applied the original
+      session.sendAbstraction(good);
+      ++duplicates;
     }
-    ++step;
   }
-  session.flush(milliseconds(2000));
-  std::cout << "injected " << injected << std::endl;
+  std::cout << "rejectable " << rejectable << "\nduplicates " << duplicates << "\nforeign " << foreign << std::endl;
   return 0;
 }

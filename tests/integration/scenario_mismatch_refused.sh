@@ -1,9 +1,9 @@
 # Two programs with different scenarios (here: a different Actor noise) refuse each other.
 source "$(dirname "$0")/common.sh"
 set +e
-timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s" --handshake-timeout 20 > "$WORK/sensor.log" 2>&1 &
+timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s" --handshake-timeout 4 > "$WORK/sensor.log" 2>&1 &
 sensor=$!
-timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a" --handshake-timeout 20 \
+timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a" --handshake-timeout 4 \
   --set actor.noise_variance=2e-3 > "$WORK/actor.log" 2>&1
 actor_rc=$?
 wait $sensor; sensor_rc=$?
@@ -15,9 +15,9 @@ grep -q "refusing the Sensor: .*scenario" "$WORK/actor.log" || fail "actor messa
 grep -q "refusing the Actor: .*scenario" "$WORK/sensor.log" || fail "sensor message"
 # A framework mismatch is refused too.
 set +e
-timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework fi --out "$WORK/s2" --handshake-timeout 20 > "$WORK/sensor2.log" 2>&1 &
+timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework fi --out "$WORK/s2" --handshake-timeout 4 > "$WORK/sensor2.log" 2>&1 &
 sensor=$!
-timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a2" --handshake-timeout 20 > "$WORK/actor2.log" 2>&1
+timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a2" --handshake-timeout 4 > "$WORK/actor2.log" 2>&1
 actor_rc=$?
 wait $sensor
 set -e

@@ -2,7 +2,7 @@
 # exchanges between sessions in one process over loopback UDP (no traffic leaves the host).
 file(GLOB MAPCOMM_TRANSPORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
 add_executable(mapcomm_transport_tests ${MAPCOMM_TRANSPORT_TESTS})
-target_link_libraries(mapcomm_transport_tests PRIVATE mapcomm_transport fastrtps GTest::gtest_main)
+target_link_libraries(mapcomm_transport_tests PRIVATE mapcomm_transport_testing fastrtps GTest::gtest_main)
 get_filename_component(MAPCOMM_TRANSPORT_TEST_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 target_compile_definitions(mapcomm_transport_tests PRIVATE MAPCOMM_SOURCE_DIR="${MAPCOMM_TRANSPORT_TEST_ROOT}")
 # Each test runs in its own process (own DDS domain, see DdsSessionTest.cpp); the DDS tests wait

@@ -17,6 +17,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include "DdsSessionTestAccess.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 
@@ -40,8 +41,17 @@ DdsConfig loopbackConfig() {
 }
 
 HelloInfo hello(const std::string& role) {
-  return HelloInfo{role, "test scenario", 0x0123456789abcdefULL, "as", 5u, role == "actor" ? 1u : 2u};
+  HelloInfo h;
+  h.nonce = role == "actor" ? 1u : 2u;
+  h.scenarioHash = 0x0123456789abcdefULL;
+  h.seed = 5;
+  h.role = role;
+  h.framework = "as";
+  h.scenarioName = "test scenario";
+  return h;
 }
+
+Wait within(std::chrono::milliseconds timeout) { return Wait::atMost(timeout); }
 
 class DdsSessionTest : public ::testing::Test {
  protected:
@@ -53,22 +63,17 @@ class DdsSessionTest : public ::testing::Test {
   }
 };
 
-PlanPacket plan(std::uint32_t step, Cell from) {
-  PlanPacket p;
-  p.step = step;
-  p.actorPosition = from;
-  p.path = {from, {from.row, from.col + 1}, {from.row + 1, from.col + 1}, {from.row + 2, from.col + 1}};
-  p.appliedSteps = {step == 0 ? 0 : step - 1};
-  return p;
+PlanFrame plan(std::uint32_t step) {
+  PlanFrame f;
+  f.step = step;
+  for (std::uint32_t i = 0; i <= step % 7; ++i) f.body.push_back(static_cast<std::uint8_t>(i * 17 + step));
+  return f;
 }
 
 AbstractionPacket abstraction(std::uint32_t step, std::size_t payloadBytes) {
   AbstractionPacket a;
   a.step = step;
-  a.sensorPosition = Cell{static_cast<int>(step % 64), 79};
-  for (std::size_t i = 0; i < payloadBytes; ++i) {
-    a.payload.push_back(static_cast<std::uint8_t>(i * 31 + step));
-  }
+  for (std::size_t i = 0; i < payloadBytes; ++i) a.payload.push_back(static_cast<std::uint8_t>(i * 31 + step));
   return a;
 }
 
@@ -100,96 +105,100 @@ TEST_F(DdsSessionTest, ActorAndSensorExchangeHelloPlansAndAbstractions) {
   sensor.sendHello(hello("sensor"));
 
   HelloInfo got;
-  ReceiveStatus status = sensor.receiveHello(got, kReceiveTimeout);
+  ParticipantKey from{};
+  ReceiveStatus status = sensor.receiveHello(got, from, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got, hello("actor"));
+  EXPECT_EQ(from, actor.participantKey());
   EXPECT_EQ(checkPeer(hello("sensor"), got), std::nullopt);
-  status = actor.receiveHello(got, kReceiveTimeout);
+  status = actor.receiveHello(got, from, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got, hello("sensor"));
+  EXPECT_EQ(from, sensor.participantKey());
 
-  ASSERT_TRUE(actor.waitForMatch(kMatchTimeout));
-  ASSERT_TRUE(sensor.waitForMatch(kMatchTimeout));
+  ASSERT_TRUE(actor.waitForMatch(sensor.participantKey(), within(kMatchTimeout)));
+  ASSERT_TRUE(sensor.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
+  actor.bindPartner(sensor.participantKey(), 77);
+  sensor.bindPartner(actor.participantKey(), 77);
 
   // A few lock-step rounds; payload sizes include 338 bytes (beyond the generated code's
   // 100-element default bound for unbounded sequences) and an empty payload.
   const std::size_t payloadSizes[] = {1, 7, 338, 0, 2000};
   for (std::uint32_t step = 0; step < 5; ++step) {
     SCOPED_TRACE("step " + std::to_string(step));
-    const PlanPacket sentPlan = plan(step, Cell{static_cast<int>(step), static_cast<int>(2 * step)});
+    const PlanFrame sentPlan = plan(step);
     actor.sendPlan(sentPlan);
-    PlanPacket gotPlan;
-    status = sensor.receivePlan(gotPlan, kGrid, kReceiveTimeout);
+    PlanFrame gotPlan;
+    status = sensor.receivePlan(gotPlan, within(kReceiveTimeout));
     ASSERT_TRUE(status.ok()) << status.error;
     EXPECT_EQ(gotPlan.step, sentPlan.step);
-    EXPECT_EQ(gotPlan.actorPosition, sentPlan.actorPosition);
-    EXPECT_EQ(gotPlan.path, sentPlan.path);
-    EXPECT_EQ(gotPlan.appliedSteps, sentPlan.appliedSteps);
-    EXPECT_FALSE(gotPlan.finished);
+    EXPECT_EQ(gotPlan.body, sentPlan.body);
 
     const AbstractionPacket sent = abstraction(step, payloadSizes[step]);
     sensor.sendAbstraction(sent);
     EXPECT_EQ(sensor.lastSentAbstractionBytes(), 16 + payloadSizes[step]);
     AbstractionPacket gotAbstraction;
-    status = actor.receiveAbstraction(gotAbstraction, kReceiveTimeout, kGrid);
+    status = actor.receiveAbstraction(gotAbstraction, within(kReceiveTimeout));
     ASSERT_TRUE(status.ok()) << status.error;
     EXPECT_EQ(gotAbstraction.step, step);
-    EXPECT_EQ(gotAbstraction.sensorPosition, sent.sensorPosition);
     EXPECT_EQ(gotAbstraction.payload, sent.payload);
     EXPECT_EQ(actor.lastReceivedAbstractionBytes(), 16 + payloadSizes[step]);
   }
-
-  PlanPacket last;
-  last.step = 5;
-  last.actorPosition = Cell{63, 79};
-  last.finished = true;
-  actor.sendPlan(last);
-  PlanPacket gotLast;
-  status = sensor.receivePlan(gotLast, kGrid, kReceiveTimeout);
-  ASSERT_TRUE(status.ok()) << status.error;
-  EXPECT_TRUE(gotLast.finished);
-  EXPECT_TRUE(gotLast.path.empty());
+  EXPECT_EQ(actor.foreignSamples(), 0);
   EXPECT_TRUE(actor.flush(kReceiveTimeout));
   EXPECT_TRUE(sensor.flush(kReceiveTimeout));
 
   // Nothing more was sent: the next receive times out after about its timeout.
   const auto start = std::chrono::steady_clock::now();
   AbstractionPacket none;
-  status = actor.receiveAbstraction(none, 300ms);
+  status = actor.receiveAbstraction(none, within(300ms));
   const auto waited = std::chrono::steady_clock::now() - start;
   EXPECT_EQ(status.code, ReceiveCode::Timeout);
   EXPECT_GE(waited, 290ms);
   EXPECT_LT(waited, 2s);
+  // A stop request ends a wait early.
+  status = actor.receiveAbstraction(none, Wait::atMost(10s, [] { return true; }));
+  EXPECT_EQ(status.code, ReceiveCode::Stopped);
 }
 
-TEST_F(DdsSessionTest, MalformedSamplesAreReportedAndConsumed) {
+TEST_F(DdsSessionTest, SamplesOfAnotherSessionOrParticipantAreDroppedAndCounted) {
   DdsSession actor(Role::Actor, loopbackConfig());
   DdsSession sensor(Role::Sensor, loopbackConfig());
-  DdsSession injector(Role::Test, loopbackConfig());
-  ASSERT_TRUE(injector.waitForMatch(Topic::Abstraction, kMatchTimeout));
-  ASSERT_TRUE(injector.waitForMatch(Topic::Plan, kMatchTimeout));
-
-  msg::Abstraction offMap = toWire(abstraction(3, 4));
-  offMap.sensor_row(static_cast<std::uint16_t>(kGrid.rows));  // one past the last row
-  injector.writeRawAbstraction(offMap);
-  injector.writeRawAbstraction(toWire(abstraction(4, 4)));
-
-  AbstractionPacket a;
-  ReceiveStatus status = actor.receiveAbstraction(a, kReceiveTimeout, kGrid);
-  EXPECT_EQ(status.code, ReceiveCode::Malformed);
-  EXPECT_NE(status.error.find("sensor position"), std::string::npos) << status.error;
-  EXPECT_EQ(actor.lastReceivedAbstractionBytes(), 20u);
-  status = actor.receiveAbstraction(a, kReceiveTimeout, kGrid);  // the next, valid sample
+  DdsSession intruder(Role::Sensor, loopbackConfig());
+  ASSERT_TRUE(sensor.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
+  ASSERT_TRUE(intruder.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
+  actor.bindPartner(sensor.participantKey(), 41);
+  sensor.bindPartner(actor.participantKey(), 40);  // another session id
+  intruder.bindPartner(actor.participantKey(), 41);  // the right id, the wrong participant
+  sensor.sendAbstraction(abstraction(1, 3));
+  intruder.sendAbstraction(abstraction(2, 3));
+  sensor.bindPartner(actor.participantKey(), 41);
+  sensor.sendAbstraction(abstraction(3, 3));
+  AbstractionPacket got;
+  const ReceiveStatus status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
-  EXPECT_EQ(a.step, 4u);
+  EXPECT_EQ(got.step, 3u);
+  EXPECT_EQ(actor.foreignSamples(), 2);
+}
 
-  msg::Plan badPlan = toWire(plan(7, Cell{1, 1}));
-  badPlan.path_length(static_cast<std::uint16_t>(badPlan.path_length() + 4));  // moves no longer fit
-  injector.writeRawPlan(badPlan);
-  PlanPacket p;
-  status = sensor.receivePlan(p, kGrid, kReceiveTimeout);
+TEST_F(DdsSessionTest, MalformedHellosAreReportedAndConsumed) {
+  DdsSession actor(Role::Actor, loopbackConfig());
+  DdsSession injector(Role::Sensor, loopbackConfig());
+  ASSERT_TRUE(injector.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
+  msg::Hello bad = toWire(hello("sensor"));
+  bad.nonce(0);
+  DdsSessionTestAccess::writeRawHello(injector, bad);
+  HelloInfo got;
+  ParticipantKey from{};
+  ReceiveStatus status = actor.receiveHello(got, from, within(kReceiveTimeout));
   EXPECT_EQ(status.code, ReceiveCode::Malformed);
-  EXPECT_NE(status.error.find("path_length"), std::string::npos) << status.error;
+  EXPECT_NE(status.error.find("nonce"), std::string::npos) << status.error;
+  bad = toWire(hello("sensor"));
+  bad.framework("as2");
+  DdsSessionTestAccess::writeRawHello(injector, bad);
+  status = actor.receiveHello(got, from, within(kReceiveTimeout));
+  EXPECT_EQ(status.code, ReceiveCode::Malformed);
+  EXPECT_NE(status.error.find("framework"), std::string::npos) << status.error;
 }
 
 TEST_F(DdsSessionTest, OwnSamplesAndOwnMatchesDoNotCount) {
@@ -197,21 +206,20 @@ TEST_F(DdsSessionTest, OwnSamplesAndOwnMatchesDoNotCount) {
   DdsSession actor(Role::Actor, loopbackConfig());
   actor.sendHello(hello("actor"));
   HelloInfo got;
-  EXPECT_EQ(actor.receiveHello(got, 500ms).code, ReceiveCode::Timeout);
-  EXPECT_FALSE(actor.waitForMatch(Topic::Hello, 500ms));
-  EXPECT_FALSE(actor.waitForMatch(500ms));
+  ParticipantKey from{};
+  EXPECT_EQ(actor.receiveHello(got, from, within(500ms)).code, ReceiveCode::Timeout);
+  EXPECT_FALSE(actor.waitForReaders(1, within(500ms)));
 }
 
 TEST_F(DdsSessionTest, RoleDecidesWhichEndpointsExist) {
   DdsSession actor(Role::Actor, loopbackConfig());
   EXPECT_THROW(actor.sendAbstraction(abstraction(0, 1)), std::logic_error);
-  PlanPacket p;
-  EXPECT_THROW(actor.receivePlan(p, kGrid, 10ms), std::logic_error);
-  EXPECT_THROW(actor.waitForMatch(Topic::Abstraction, 10ms), std::logic_error);
+  PlanFrame p;
+  EXPECT_THROW(actor.receivePlan(p, within(10ms)), std::logic_error);
   DdsSession sensor(Role::Sensor, loopbackConfig());
-  EXPECT_THROW(sensor.sendPlan(plan(0, Cell{0, 0})), std::logic_error);
+  EXPECT_THROW(sensor.sendPlan(plan(0)), std::logic_error);
   AbstractionPacket a;
-  EXPECT_THROW(sensor.receiveAbstraction(a, 10ms), std::logic_error);
+  EXPECT_THROW(sensor.receiveAbstraction(a, within(10ms)), std::logic_error);
 
   EXPECT_EQ(parseRole("sensor"), Role::Sensor);
   EXPECT_THROW(parseRole("Actor "), std::invalid_argument);
@@ -251,7 +259,8 @@ TEST_F(DdsSessionTest, InitialPeersAreAddedProgrammatically) {
   DdsSession sensor(Role::Sensor, config);
   actor.sendHello(hello("actor"));
   HelloInfo got;
-  const ReceiveStatus status = sensor.receiveHello(got, kMatchTimeout);
+  ParticipantKey from{};
+  const ReceiveStatus status = sensor.receiveHello(got, from, within(kMatchTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.role, "actor");
   std::remove(path.c_str());
@@ -282,6 +291,43 @@ TEST_F(DdsSessionTest, BadProfilesFailClearly) {
     ADD_FAILURE() << "a profile file without mapcomm_participant was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("mapcomm_participant"), std::string::npos) << e.what();
+  }
+  std::remove(config.profileFile.c_str());
+  // A topic profile for no mapcomm topic, and a QoS value Fast DDS does not know.
+  config.profileFile = writeTempProfile("unknowntopic", R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <data_writer profile_name="mapcomm_abstractions">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+    </data_writer>
+  </profiles>
+</dds>
+)");
+  try {
+    DdsSession session(Role::Actor, config);
+    ADD_FAILURE() << "an unknown topic profile was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("mapcomm_abstractions"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 4"), std::string::npos) << what;
+    EXPECT_NE(what.find(config.profileFile), std::string::npos) << what;
+  }
+  std::remove(config.profileFile.c_str());
+  config.profileFile = writeTempProfile("badqos", R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <participant profile_name="mapcomm_participant"><rtps/></participant>
+    <data_writer profile_name="mapcomm_plan">
+      <qos><reliability><kind>SOMETIMES</kind></reliability></qos>
+    </data_writer>
+  </profiles>
+</dds>
+)");
+  try {
+    DdsSession session(Role::Actor, config);
+    ADD_FAILURE() << "an invalid QoS value was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(config.profileFile), std::string::npos) << e.what();
   }
   std::remove(config.profileFile.c_str());
   // That file did not lock the process to it: the proper profile still loads.
@@ -340,12 +386,51 @@ TEST_F(DdsSessionTest, ShmProfileExchanges) {
   SKIP_IF_PROFILE_LOADED_OTHER_THAN(config.profileFile);
   DdsSession actor(Role::Actor, config);
   DdsSession sensor(Role::Sensor, config);
-  ASSERT_TRUE(actor.waitForMatch(kMatchTimeout));
-  ASSERT_TRUE(sensor.waitForMatch(kMatchTimeout));
+  ASSERT_TRUE(actor.waitForMatch(sensor.participantKey(), within(kMatchTimeout)));
+  ASSERT_TRUE(sensor.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
   const AbstractionPacket sent = abstraction(9, 338);
   sensor.sendAbstraction(sent);
   AbstractionPacket got;
-  const ReceiveStatus status = actor.receiveAbstraction(got, kReceiveTimeout, kGrid);
+  const ReceiveStatus status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.payload, sent.payload);
+}
+
+// A topic's QoS comes from the profile named after it: here the abstraction reader asks for
+// RELIABLE while the writer keeps the built-in BEST_EFFORT, so the two cannot match.
+TEST_F(DdsSessionTest, TopicProfilesSetTheQos) {
+  const std::string path = writeTempProfile("topicqos", R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>topicqos_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="mapcomm_participant">
+      <rtps>
+        <userTransports><transport_id>topicqos_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList><locator><udpv4/></locator></metatrafficUnicastLocatorList>
+          <initialPeersList><locator><udpv4><address>127.0.0.1</address></udpv4></locator></initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+    <data_reader profile_name="mapcomm_abstraction">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+    </data_reader>
+  </profiles>
+</dds>
+)");
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(path);
+  DdsConfig config = loopbackConfig();
+  config.profileFile = path;
+  DdsSession actor(Role::Actor, config);
+  DdsSession sensor(Role::Sensor, config);
+  EXPECT_TRUE(actor.waitForMatch(sensor.participantKey(), within(kMatchTimeout)));  // plan + hello: defaults
+  EXPECT_FALSE(sensor.waitForMatch(actor.participantKey(), within(2s)));           // abstraction: no match
+  std::remove(path.c_str());
 }

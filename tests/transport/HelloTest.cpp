@@ -14,7 +14,7 @@ HelloInfo hello(const std::string& role) {
   info.scenarioHash = 0x1234abcdULL;
   info.framework = "as";
   info.seed = 7;
-  info.sessionNonce = role == "actor" ? 11u : 22u;
+  info.nonce = role == "actor" ? 11u : 22u;
   return info;
 }
 
@@ -25,12 +25,43 @@ TEST(CheckPeer, AcceptsMatchingPeer) {
   EXPECT_EQ(checkPeer(hello("sensor"), hello("actor")), std::nullopt);
 }
 
-TEST(CheckPeer, SeedNameAndNonceAreNotCompared) {
+TEST(CheckPeer, NameNonceAndStepAreNotCompared) {
+  HelloInfo peer = hello("sensor");
+  peer.scenarioName = "renamed";
+  peer.nonce = 5;
+  peer.partnerNonce = 11;
+  peer.step = 3;
+  EXPECT_EQ(checkPeer(hello("actor"), peer), std::nullopt);
+}
+
+TEST(CheckPeer, RefusesOtherSeedOrSessionNamingBoth) {
   HelloInfo peer = hello("sensor");
   peer.seed = 99;
-  peer.scenarioName = "renamed";
-  peer.sessionNonce = 5;
-  EXPECT_EQ(checkPeer(hello("actor"), peer), std::nullopt);
+  auto refusal = checkPeer(hello("actor"), peer);
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->find("seed differs (peer 99, mine 7)"), std::string::npos) << *refusal;
+  peer = hello("sensor");
+  peer.sessionName = "pair-b";
+  refusal = checkPeer(hello("actor"), peer);
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->find("'pair-b'"), std::string::npos) << *refusal;
+}
+
+TEST(SessionId, DependsOnBothNoncesAndIsNeverZero) {
+  using mapcomm::transport::sessionId;
+  EXPECT_NE(sessionId(1, 2), sessionId(2, 1));
+  EXPECT_NE(sessionId(1, 2), sessionId(1, 3));
+  EXPECT_EQ(sessionId(1, 2), sessionId(1, 2));
+  for (std::uint32_t a = 0; a < 200; ++a)
+    for (std::uint32_t b = 0; b < 200; ++b) ASSERT_NE(sessionId(a, b), 0u);
+}
+
+TEST(MakeHello, DrawsANonZeroNoncePerRun) {
+  const HelloInfo a = mapcomm::transport::makeHello("actor", "s", 1, "as", 1);
+  const HelloInfo b = mapcomm::transport::makeHello("actor", "s", 1, "as", 1);
+  EXPECT_NE(a.nonce, 0u);
+  EXPECT_NE(a.nonce, b.nonce);  // 1 in 2^32 to fail
+  EXPECT_EQ(a.partnerNonce, 0u);
 }
 
 TEST(CheckPeer, RefusesOtherScenarioNamingBothHashes) {

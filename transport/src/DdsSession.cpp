@@ -1,58 +1,41 @@
 #include "mapcomm/transport/DdsSession.hpp"
 
 #include <algorithm>
-#include <array>
-#include <atomic>
-#include <condition_variable>
 #include <filesystem>
-#include <mutex>
-#include <set>
 #include <stdexcept>
 #include <thread>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/Locator.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "DdsSessionImpl.hpp"
+#include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 #include "mapcommPubSubTypes.h"
 
 namespace mapcomm::transport {
 
-// Not "dds": that name clashes with a global ::dds namespace in the Fast DDS headers.
-namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
-using eprosima::fastrtps::rtps::GUID_t;
-using eprosima::fastrtps::rtps::GuidPrefix_t;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
 constexpr const char* kParticipantProfile = "mapcomm_participant";
-constexpr std::int32_t kDataDepth = 64;                // see DdsSession.hpp for why
-constexpr std::uint32_t kHeartbeatPeriodNs = 100'000'000;  // 100 ms
+constexpr std::int32_t kDataDepth = 8;       // lock-step: one or two samples outstanding
+constexpr std::int32_t kHelloReaderDepth = 16;  // every hello on the domain: other pairs, restarts
+constexpr std::uint32_t kHeartbeatPeriodNs = 100'000'000;  // 100 ms (Fast DDS default: 3 s)
+constexpr std::chrono::milliseconds kStopCheck{100};  // how often a blocked receive checks `stop`
 // Pause if the reader keeps signalling unread data that take() cannot find (defensive).
 constexpr std::chrono::milliseconds kNoSpinPause{5};
 
-constexpr std::size_t kTopicCount = 3;
 constexpr std::array<Topic, kTopicCount> kTopics{Topic::Abstraction, Topic::Plan, Topic::Hello};
-std::size_t index(Topic topic) { return static_cast<std::size_t>(topic); }
 
 Duration_t toDuration(std::chrono::nanoseconds span) {
-  if (span.count() <= 0) {
-    return Duration_t(0, 0);
-  }
+  if (span.count() <= 0) return Duration_t(0, 0);
   const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(span);
   const auto nanos = span - seconds;
   return Duration_t(static_cast<std::int32_t>(seconds.count()), static_cast<std::uint32_t>(nanos.count()));
@@ -76,6 +59,61 @@ bool reads(Role role, Topic topic) {
   return false;
 }
 
+ParticipantKey keyOf(const GuidPrefix_t& prefix) {
+  ParticipantKey key{};
+  std::copy(prefix.value, prefix.value + key.size(), key.begin());
+  return key;
+}
+
+GuidPrefix_t prefixOf(const ParticipantKey& key) {
+  GuidPrefix_t prefix;
+  std::copy(key.begin(), key.end(), prefix.value);
+  return prefix;
+}
+
+// Fast DDS logs through its own consumer, in colour, on stdout. This one writes plain lines on
+// stderr and keeps the last errors, so that a failure can quote what Fast DDS said about it.
+class PlainLogConsumer : public fdds::LogConsumer {
+ public:
+  void Consume(const fdds::Log::Entry& entry) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "fastdds %s: %s\n", entry.kind == fdds::Log::Kind::Error ? "error" : "warning",
+                 entry.message.c_str());
+    if (entry.kind == fdds::Log::Kind::Error) {
+      errors_.push_back(entry.message);
+      if (errors_.size() > 8) errors_.erase(errors_.begin());
+    }
+  }
+  std::string takeErrors() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string text;
+    for (const std::string& e : errors_) text += (text.empty() ? "" : "; ") + e;
+    errors_.clear();
+    return text;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> errors_;
+};
+
+PlainLogConsumer* fastDdsLog() {
+  static PlainLogConsumer* consumer = [] {
+    auto owned = std::make_unique<PlainLogConsumer>();
+    PlainLogConsumer* raw = owned.get();
+    fdds::Log::ClearConsumers();
+    fdds::Log::RegisterConsumer(std::move(owned));
+    return raw;
+  }();
+  return consumer;
+}
+
+std::string whatFastDdsSaid() {
+  fdds::Log::Flush();
+  const std::string said = fastDdsLog()->takeErrors();
+  return said.empty() ? std::string() : " (Fast DDS: " + said + ")";
+}
+
 // Fast DDS keeps XML profiles in one process-wide registry keyed by profile name, and silently
 // keeps the first definition of a name (it only logs an error for a later file). So that a
 // session never runs with a profile from another file than the one it was given, the process
@@ -91,9 +129,11 @@ std::string canonical(const std::string& path) {
 
 fdds::DomainParticipantQos participantQosFromProfile(const std::string& profileFile) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  fastDdsLog();
   const std::string file = canonical(profileFile);
   std::lock_guard<std::mutex> lock(profileMutex);
   if (!processProfile) {
+    checkTopicProfiles(profileFile);
     // The environment's default profiles (FASTRTPS_DEFAULT_PROFILES_FILE) first, so that they
     // cannot later replace the defaults; they must not define the project's profile name.
     factory->load_profiles();
@@ -106,7 +146,7 @@ fdds::DomainParticipantQos participantQosFromProfile(const std::string& profileF
     }
     if (factory->load_XML_profiles_file(file) != ReturnCode::RETCODE_OK) {
       throw std::runtime_error("DDS: cannot load the XML profile file '" + profileFile +
-                               "' (not a valid Fast DDS profiles XML file)");
+                               "' (not a valid Fast DDS profiles XML file)" + whatFastDdsSaid());
     }
   } else if (*processProfile != file) {
     throw std::runtime_error("DDS: this process already uses the profile file '" + *processProfile +
@@ -155,192 +195,156 @@ std::string topicName(Topic topic) {
   return "?";
 }
 
-struct DdsSession::Impl {
-  // Counts, per writer, the matched readers of *other* participants: the writer and reader of a
-  // role's Hello topic live in one participant and match each other, which must not count.
-  class MatchListener : public fdds::DataWriterListener {
-   public:
-    MatchListener(Impl& owner, Topic topic) : owner_(owner), topic_(topic) {}
-    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
-      const GUID_t reader = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
-      if (reader.guidPrefix == owner_.ownPrefix) {
-        return;
-      }
-      {
-        std::lock_guard<std::mutex> lock(owner_.matchMutex);
-        auto& readers = owner_.remoteReaders[index(topic_)];
-        if (status.current_count_change > 0) {
-          readers.insert(reader);
-        } else if (status.current_count_change < 0) {
-          readers.erase(reader);
-        }
-      }
-      owner_.matchChanged.notify_all();
-    }
+// ---- Impl -------------------------------------------------------------------------------------
 
-   private:
-    Impl& owner_;
-    Topic topic_;
-  };
-
-  Role role;
-  int domain;
-  fdds::DomainParticipant* participant = nullptr;
-  fdds::Publisher* publisher = nullptr;
-  fdds::Subscriber* subscriber = nullptr;
-  std::array<fdds::Topic*, kTopicCount> topics{};
-  std::array<fdds::DataWriter*, kTopicCount> writers{};
-  std::array<fdds::DataReader*, kTopicCount> readers{};
-  std::array<MatchListener, kTopicCount> listeners{MatchListener(*this, Topic::Abstraction),
-                                                  MatchListener(*this, Topic::Plan),
-                                                  MatchListener(*this, Topic::Hello)};
-  GuidPrefix_t ownPrefix;
-
-  std::mutex matchMutex;
-  std::condition_variable matchChanged;
-  std::array<std::set<GUID_t>, kTopicCount> remoteReaders;
-
-  std::atomic<std::size_t> lastSentAbstraction{0};
-  std::atomic<std::size_t> lastReceivedAbstraction{0};
-
-  Impl(Role r, int d) : role(r), domain(d) {}
-  ~Impl() { destroy(); }
-
-  void destroy() {
-    if (participant == nullptr) {
-      return;
-    }
-    // Entities first (they reference the listeners, members of this object), then the participant.
-    participant->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
-    participant = nullptr;
-  }
-
-  void createParticipant(const DdsConfig& config) {
-    fdds::DomainParticipantQos qos = participantQosFromProfile(config.profileFile);
-    qos.name("mapcomm_" + toString(role));
-    for (const std::string& peer : config.initialPeers) {
-      eprosima::fastrtps::rtps::Locator_t locator;
-      locator.kind = LOCATOR_KIND_UDPv4;
-      // Port 0: Fast DDS expands it to the domain's well-known metatraffic unicast ports of the
-      // first participant ids (maxInitialPeersRange), as for a port-less XML initial peer.
-      locator.port = 0;
-      if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, peer)) {
-        throw std::invalid_argument("DDS initial peer '" + peer + "' is not an IPv4 address");
-      }
-      qos.wire_protocol().builtin.initialPeersList.push_back(locator);
-    }
-    participant = fdds::DomainParticipantFactory::get_instance()->create_participant(domain, qos);
-    if (participant == nullptr) {
-      throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(domain) +
-                               " from profile '" + kParticipantProfile + "' of '" + config.profileFile + "'");
-    }
-    ownPrefix = participant->guid().guidPrefix;
-  }
-
-  void createTopic(Topic topic, fdds::TypeSupport type) {
-    if (type.register_type(participant) != ReturnCode::RETCODE_OK) {
-      throw std::runtime_error("DDS: cannot register the type " + type.get_type_name());
-    }
-    topics[index(topic)] = participant->create_topic(topicName(topic), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    if (topics[index(topic)] == nullptr) {
-      throw std::runtime_error("DDS: cannot create the topic " + topicName(topic));
+void DdsSession::Impl::MatchListener::on_publication_matched(fdds::DataWriter*,
+                                                             const fdds::PublicationMatchedStatus& status) {
+  const GUID_t reader = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
+  if (reader.guidPrefix == owner_.ownPrefix) return;
+  {
+    std::lock_guard<std::mutex> lock(owner_.matchMutex);
+    auto& readers = owner_.remoteReaders[topicIndex(topic_)];
+    if (status.current_count_change > 0) {
+      readers.insert(reader);
+    } else if (status.current_count_change < 0) {
+      readers.erase(reader);
     }
   }
+  owner_.matchChanged.notify_all();
+}
 
-  void createWriter(Topic topic) {
-    const bool hello = topic == Topic::Hello;
-    fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
-    qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+void DdsSession::Impl::destroy() {
+  if (participant == nullptr) return;
+  // Entities first (they reference the listeners, members of this object), then the participant.
+  participant->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  participant = nullptr;
+}
+
+void DdsSession::Impl::createParticipant(const DdsConfig& config) {
+  profileFile = config.profileFile;
+  fdds::DomainParticipantQos qos = participantQosFromProfile(config.profileFile);
+  qos.name("mapcomm_" + toString(role));
+  for (const std::string& peer : config.initialPeers) {
+    eprosima::fastrtps::rtps::Locator_t locator;
+    locator.kind = LOCATOR_KIND_UDPv4;
+    // Port 0: Fast DDS expands it to the domain's well-known metatraffic unicast ports of the
+    // first participant ids (maxInitialPeersRange), as for a port-less XML initial peer.
+    locator.port = 0;
+    if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, peer))
+      throw std::invalid_argument("DDS initial peer '" + peer + "' is not an IPv4 address");
+    qos.wire_protocol().builtin.initialPeersList.push_back(locator);
+  }
+  participant = fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos);
+  if (participant == nullptr)
+    throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(config.domain) +
+                             " from profile '" + kParticipantProfile + "' of '" + config.profileFile + "'" +
+                             whatFastDdsSaid());
+  ownPrefix = participant->guid().guidPrefix;
+}
+
+void DdsSession::Impl::createTopic(Topic topic, fdds::TypeSupport type) {
+  if (type.register_type(participant) != ReturnCode::RETCODE_OK)
+    throw std::runtime_error("DDS: cannot register the type " + type.get_type_name());
+  topics[topicIndex(topic)] = participant->create_topic(topicName(topic), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (topics[topicIndex(topic)] == nullptr) throw std::runtime_error("DDS: cannot create the topic " + topicName(topic));
+}
+
+void DdsSession::Impl::createWriter(Topic topic) {
+  const bool hello = topic == Topic::Hello;
+  fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
+  std::string origin = "the built-in default QoS";
+  if (publisher->get_datawriter_qos_from_profile(topicName(topic), qos) == ReturnCode::RETCODE_OK) {
+    origin = "data_writer profile '" + topicName(topic) + "' of '" + profileFile + "'";
+  } else {
+    qos.reliability().kind = hello ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = hello ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = hello ? 1 : kDataDepth;  // Hello: only the latest matters
     qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, kHeartbeatPeriodNs);
-    writers[index(topic)] = publisher->create_datawriter(topics[index(topic)], qos, &listeners[index(topic)],
-                                                         fdds::StatusMask::publication_matched());
-    if (writers[index(topic)] == nullptr) {
-      throw std::runtime_error("DDS: cannot create the writer of " + topicName(topic));
-    }
   }
+  writers[topicIndex(topic)] = publisher->create_datawriter(topics[topicIndex(topic)], qos, &listeners[topicIndex(topic)],
+                                                            fdds::StatusMask::publication_matched());
+  if (writers[topicIndex(topic)] == nullptr)
+    throw std::runtime_error("DDS: cannot create the writer of " + topicName(topic) + " with " + origin +
+                             " (inconsistent QoS?)" + whatFastDdsSaid());
+}
 
-  void createReader(Topic topic) {
-    const bool hello = topic == Topic::Hello;
-    fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
-    qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+void DdsSession::Impl::createReader(Topic topic) {
+  const bool hello = topic == Topic::Hello;
+  fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
+  std::string origin = "the built-in default QoS";
+  if (subscriber->get_datareader_qos_from_profile(topicName(topic), qos) == ReturnCode::RETCODE_OK) {
+    origin = "data_reader profile '" + topicName(topic) + "' of '" + profileFile + "'";
+  } else {
+    qos.reliability().kind = hello ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = hello ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    // Hello: the peer's latest sample, plus this participant's own (skipped by take()) and
-    // those of a restarted peer.
-    qos.history().depth = hello ? 4 : kDataDepth;
-    readers[index(topic)] = subscriber->create_datareader(topics[index(topic)], qos);
-    if (readers[index(topic)] == nullptr) {
-      throw std::runtime_error("DDS: cannot create the reader of " + topicName(topic));
-    }
+    qos.history().depth = hello ? kHelloReaderDepth : kDataDepth;
   }
+  readers[topicIndex(topic)] = subscriber->create_datareader(topics[topicIndex(topic)], qos);
+  if (readers[topicIndex(topic)] == nullptr)
+    throw std::runtime_error("DDS: cannot create the reader of " + topicName(topic) + " with " + origin +
+                             " (inconsistent QoS?)" + whatFastDdsSaid());
+}
 
-  fdds::DataWriter* writer(Topic topic, const char* operation) const {
-    fdds::DataWriter* w = writers[index(topic)];
-    if (w == nullptr) {
-      throw std::logic_error(std::string("DdsSession::") + operation + ": role " + toString(role) +
-                             " does not write " + topicName(topic));
-    }
-    return w;
-  }
+fdds::DataWriter* DdsSession::Impl::writer(Topic topic, const char* operation) const {
+  fdds::DataWriter* w = writers[topicIndex(topic)];
+  if (w == nullptr)
+    throw std::logic_error(std::string("DdsSession::") + operation + ": role " + toString(role) + " does not write " +
+                           topicName(topic));
+  return w;
+}
 
-  fdds::DataReader* reader(Topic topic, const char* operation) const {
-    fdds::DataReader* r = readers[index(topic)];
-    if (r == nullptr) {
-      throw std::logic_error(std::string("DdsSession::") + operation + ": role " + toString(role) +
-                             " does not read " + topicName(topic));
-    }
-    return r;
-  }
+fdds::DataReader* DdsSession::Impl::reader(Topic topic, const char* operation) const {
+  fdds::DataReader* r = readers[topicIndex(topic)];
+  if (r == nullptr)
+    throw std::logic_error(std::string("DdsSession::") + operation + ": role " + toString(role) + " does not read " +
+                           topicName(topic));
+  return r;
+}
 
-  template <typename Sample>
-  void write(Topic topic, const Sample& sample, const char* operation) {
-    fdds::DataWriter* w = writer(topic, operation);
-    // The DDS API takes void*; write() only reads the sample.
-    if (!w->write(const_cast<Sample*>(&sample))) {
-      throw std::runtime_error(std::string("DdsSession::") + operation + ": writing to " + topicName(topic) +
-                               " failed");
+template <typename Sample, typename Accept>
+ReceiveCode DdsSession::Impl::take(Topic topic, Sample& sample, const Wait& wait, const char* operation, Accept accept) {
+  fdds::DataReader* r = reader(topic, operation);
+  bool signalledButEmpty = false;
+  for (;;) {
+    fdds::SampleInfo info;
+    bool tookAny = false;
+    while (r->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      tookAny = true;
+      const GuidPrefix_t& sender = info.sample_identity.writer_guid().guidPrefix;
+      if (info.valid_data && sender != ownPrefix && accept(sample, sender)) return ReceiveCode::Ok;
     }
-  }
-
-  // Takes the next valid sample written by another participant, waiting until `deadline`.
-  // Returns false if none arrived in time.
-  template <typename Sample>
-  bool take(Topic topic, Sample& sample, std::chrono::milliseconds timeout, const char* operation) {
-    fdds::DataReader* r = reader(topic, operation);
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    bool signalledButEmpty = false;
-    for (;;) {
-      fdds::SampleInfo info;
-      bool tookAny = false;
-      while (r->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-        tookAny = true;
-        if (info.valid_data && info.sample_identity.writer_guid().guidPrefix != ownPrefix) {
-          return true;
-        }
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (now >= deadline) {
-        return false;
-      }
-      if (signalledButEmpty && !tookAny) {
-        // The reader said "unread data" but had none to take: do not spin on that signal.
-        std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(deadline - now, kNoSpinPause));
-      }
-      // Blocks until an unread sample is in the reader or the time is up (no polling).
-      signalledButEmpty = r->wait_for_unread_message(toDuration(deadline - now));
+    if (wait.stopped()) return ReceiveCode::Stopped;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= wait.deadline) return ReceiveCode::Timeout;
+    const auto slice = std::min<std::chrono::nanoseconds>(wait.deadline - now, kStopCheck);
+    if (signalledButEmpty && !tookAny) {
+      // The reader said "unread data" but had none to take: do not spin on that signal.
+      std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(slice, kNoSpinPause));
     }
+    // Blocks until an unread sample is in the reader or the slice is over (no polling).
+    signalledButEmpty = r->wait_for_unread_message(toDuration(slice));
   }
+}
 
-  bool waitForMatch(Topic topic, std::chrono::steady_clock::time_point deadline) {
-    writer(topic, "waitForMatch");
-    std::unique_lock<std::mutex> lock(matchMutex);
-    return matchChanged.wait_until(lock, deadline, [&] { return !remoteReaders[index(topic)].empty(); });
+bool DdsSession::Impl::waitForWriters(const Wait& wait, const std::function<bool(const std::set<GUID_t>&)>& done) {
+  std::unique_lock<std::mutex> lock(matchMutex);
+  for (;;) {
+    bool all = true;
+    for (Topic topic : kTopics)
+      if (writers[topicIndex(topic)] != nullptr && !done(remoteReaders[topicIndex(topic)])) all = false;
+    if (all) return true;
+    if (wait.expired()) return false;
+    lock.unlock();
+    if (wait.stopped()) return false;
+    lock.lock();
+    matchChanged.wait_until(lock, std::min(wait.deadline, std::chrono::steady_clock::now() + kStopCheck));
   }
-};
+}
+
+// ---- DdsSession -------------------------------------------------------------------------------
 
 DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_unique<Impl>(role, config.domain)) {
   validateDdsConfig(config);
@@ -351,103 +355,104 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
   impl_->createTopic(Topic::Hello, fdds::TypeSupport(new msg::HelloPubSubType()));
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
+  if (impl_->publisher == nullptr || impl_->subscriber == nullptr)
     throw std::runtime_error("DDS: cannot create the publisher / subscriber");
-  }
   // Readers before writers: a writer's first match then finds a peer's reader ready.
-  for (Topic topic : kTopics) {
-    if (reads(role, topic)) {
-      impl_->createReader(topic);
-    }
-  }
-  for (Topic topic : kTopics) {
-    if (writes(role, topic)) {
-      impl_->createWriter(topic);
-    }
-  }
+  for (Topic topic : kTopics)
+    if (reads(role, topic)) impl_->createReader(topic);
+  for (Topic topic : kTopics)
+    if (writes(role, topic)) impl_->createWriter(topic);
 }
 
 DdsSession::~DdsSession() = default;
 
 Role DdsSession::role() const { return impl_->role; }
 int DdsSession::domain() const { return impl_->domain; }
+ParticipantKey DdsSession::participantKey() const { return keyOf(impl_->ownPrefix); }
 
-void DdsSession::sendAbstraction(const AbstractionPacket& packet) { writeRawAbstraction(toWire(packet)); }
+void DdsSession::bindPartner(const ParticipantKey& partner, std::uint32_t session) {
+  impl_->partner = prefixOf(partner);
+  impl_->session = session;
+}
 
-void DdsSession::sendPlan(const PlanPacket& packet) { writeRawPlan(toWire(packet)); }
-
-void DdsSession::sendHello(const HelloInfo& hello) { impl_->write(Topic::Hello, toWire(hello), "sendHello"); }
-
-void DdsSession::writeRawAbstraction(const msg::Abstraction& sample) {
+void DdsSession::sendAbstraction(const AbstractionPacket& packet) {
+  const msg::Abstraction sample = toWire(impl_->session, packet);
   impl_->write(Topic::Abstraction, sample, "sendAbstraction");
   impl_->lastSentAbstraction = serializedSize(sample);
 }
 
-void DdsSession::writeRawPlan(const msg::Plan& sample) { impl_->write(Topic::Plan, sample, "sendPlan"); }
+void DdsSession::sendPlan(const PlanFrame& frame) { impl_->write(Topic::Plan, toWire(impl_->session, frame), "sendPlan"); }
 
-ReceiveStatus DdsSession::receiveAbstraction(AbstractionPacket& out, std::chrono::milliseconds timeout,
-                                             const std::optional<GridShape>& grid) {
+void DdsSession::sendHello(const HelloInfo& hello) { impl_->write(Topic::Hello, toWire(hello), "sendHello"); }
+
+ReceiveStatus DdsSession::receiveAbstraction(AbstractionPacket& out, const Wait& wait) {
   msg::Abstraction sample;
-  if (!impl_->take(Topic::Abstraction, sample, timeout, "receiveAbstraction")) {
-    return {ReceiveCode::Timeout, {}};
-  }
+  const ReceiveCode code = impl_->take(Topic::Abstraction, sample, wait, "receiveAbstraction",
+                                       [this](const msg::Abstraction& s, const GuidPrefix_t& sender) {
+                                         if (impl_->partner && (sender != *impl_->partner || s.session() != impl_->session)) {
+                                           ++impl_->foreign;
+                                           return false;
+                                         }
+                                         return true;
+                                       });
+  if (code != ReceiveCode::Ok) return {code, {}};
   impl_->lastReceivedAbstraction = serializedSize(sample);
-  if (auto error = fromWire(sample, out, grid)) {
-    return {ReceiveCode::Malformed, *error};
-  }
+  std::uint32_t session = 0;
+  if (auto error = fromWire(sample, session, out)) return {ReceiveCode::Malformed, *error};
   return {ReceiveCode::Ok, {}};
 }
 
-ReceiveStatus DdsSession::receivePlan(PlanPacket& out, const GridShape& grid, std::chrono::milliseconds timeout) {
+ReceiveStatus DdsSession::receivePlan(PlanFrame& out, const Wait& wait) {
   msg::Plan sample;
-  if (!impl_->take(Topic::Plan, sample, timeout, "receivePlan")) {
-    return {ReceiveCode::Timeout, {}};
-  }
-  if (auto error = fromWire(sample, grid, out)) {
-    return {ReceiveCode::Malformed, *error};
-  }
+  const ReceiveCode code = impl_->take(Topic::Plan, sample, wait, "receivePlan",
+                                       [this](const msg::Plan& s, const GuidPrefix_t& sender) {
+                                         if (impl_->partner && (sender != *impl_->partner || s.session() != impl_->session)) {
+                                           ++impl_->foreign;
+                                           return false;
+                                         }
+                                         return true;
+                                       });
+  if (code != ReceiveCode::Ok) return {code, {}};
+  std::uint32_t session = 0;
+  if (auto error = fromWire(sample, session, out)) return {ReceiveCode::Malformed, *error};
   return {ReceiveCode::Ok, {}};
 }
 
-ReceiveStatus DdsSession::receiveHello(HelloInfo& out, std::chrono::milliseconds timeout) {
+ReceiveStatus DdsSession::receiveHello(HelloInfo& out, ParticipantKey& sender, const Wait& wait) {
   msg::Hello sample;
-  if (!impl_->take(Topic::Hello, sample, timeout, "receiveHello")) {
-    return {ReceiveCode::Timeout, {}};
-  }
-  if (auto error = fromWire(sample, out)) {
-    return {ReceiveCode::Malformed, *error};
-  }
+  const ReceiveCode code = impl_->take(Topic::Hello, sample, wait, "receiveHello",
+                                       [&sender](const msg::Hello&, const GuidPrefix_t& from) {
+                                         sender = keyOf(from);
+                                         return true;
+                                       });
+  if (code != ReceiveCode::Ok) return {code, {}};
+  if (auto error = fromWire(sample, out)) return {ReceiveCode::Malformed, *error};
   return {ReceiveCode::Ok, {}};
 }
 
-bool DdsSession::waitForMatch(Topic topic, std::chrono::milliseconds timeout) {
-  return impl_->waitForMatch(topic, std::chrono::steady_clock::now() + timeout);
+bool DdsSession::waitForMatch(const ParticipantKey& partner, const Wait& wait) {
+  const GuidPrefix_t prefix = prefixOf(partner);
+  return impl_->waitForWriters(wait, [&prefix](const std::set<GUID_t>& readers) {
+    return std::any_of(readers.begin(), readers.end(), [&prefix](const GUID_t& r) { return r.guidPrefix == prefix; });
+  });
 }
 
-bool DdsSession::waitForMatch(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  for (Topic topic : kTopics) {
-    if (writes(impl_->role, topic) && !impl_->waitForMatch(topic, deadline)) {
-      return false;
-    }
-  }
-  return true;
+bool DdsSession::waitForReaders(int count, const Wait& wait) {
+  return impl_->waitForWriters(
+      wait, [count](const std::set<GUID_t>& readers) { return static_cast<int>(readers.size()) >= count; });
 }
 
 bool DdsSession::flush(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (fdds::DataWriter* w : impl_->writers) {
-    if (w == nullptr) {
-      continue;
-    }
+    if (w == nullptr) continue;
     const auto remaining = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - std::chrono::steady_clock::now());
-    if (w->wait_for_acknowledgments(toDuration(remaining)) != ReturnCode::RETCODE_OK) {
-      return false;
-    }
+    if (w->wait_for_acknowledgments(toDuration(remaining)) != ReturnCode::RETCODE_OK) return false;
   }
   return true;
 }
 
+int DdsSession::foreignSamples() const { return impl_->foreign; }
 std::size_t DdsSession::lastSentAbstractionBytes() const { return impl_->lastSentAbstraction; }
 std::size_t DdsSession::lastReceivedAbstractionBytes() const { return impl_->lastReceivedAbstraction; }
 

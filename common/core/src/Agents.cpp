@@ -32,8 +32,6 @@ std::vector<Cell> toCells(const GridShape& grid, const std::vector<int>& path) {
   return cells;
 }
 
-bool adjacent(const Cell& a, const Cell& b) { return std::abs(a.row - b.row) + std::abs(a.col - b.col) == 1; }
-
 }  // namespace
 
 std::vector<std::uint8_t> encodePayload(int theta, const std::vector<std::uint32_t>& codes, Framework framework,
@@ -44,11 +42,10 @@ std::vector<std::uint8_t> encodePayload(int theta, const std::vector<std::uint32
   return writer.bytes();
 }
 
-std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const GridShape& grid,
-                                           const Codebook& codebook, Framework framework, const BitParams& bits,
-                                           DecodedAbstraction& out) {
-  if (!grid.contains(packet.sensorPosition))
-    return Rejection{"sensor position " + toString(packet.sensorPosition) + " is off the map"};
+std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const Cell& sensorPosition,
+                                           const GridShape& grid, const Codebook& codebook, Framework framework,
+                                           const BitParams& bits, DecodedAbstraction& out) {
+  if (!grid.contains(sensorPosition)) return Rejection{"sensor position " + toString(sensorPosition) + " is off the map"};
   BitReader reader(packet.payload);
   std::uint32_t theta = 0;
   if (framework == Framework::FullInformation) {
@@ -59,12 +56,12 @@ std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, cons
   if (theta >= static_cast<std::uint32_t>(codebook.size()))
     return Rejection{"template index " + std::to_string(theta) + " out of range (codebook has " +
                      std::to_string(codebook.size()) + ")"};
-  std::vector<AbstractionRow> rows = abstractionRows(grid, codebook, static_cast<int>(theta), packet.sensorPosition);
+  std::vector<AbstractionRow> rows = abstractionRows(grid, codebook, static_cast<int>(theta), sensorPosition);
   const long long expectedBits =
       static_cast<long long>(rows.size()) * bits.value + (framework == Framework::FullInformation ? 0 : bits.index);
   if (packet.payload.size() != bytesForBits(expectedBits))
     return Rejection{"payload has " + std::to_string(packet.payload.size()) + " bytes, template " +
-                     std::to_string(theta) + " at " + toString(packet.sensorPosition) + " needs " +
+                     std::to_string(theta) + " at " + toString(sensorPosition) + " needs " +
                      std::to_string(bytesForBits(expectedBits))};
   out.codes.clear();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -92,8 +89,9 @@ ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Cod
       targetWalk_(streamSeed(seed, kTargetStream)),
       maxSteps_(scenario.maxSteps(truth.shape())),
       position_(scenario.actor.start),
-      goal_(scenario.actor.goal),
-      appliedStep_(static_cast<std::size_t>(std::max(scenario.sensor.horizon, 0)), 0) {
+      goal_(scenario.actor.goal) {
+  if (framework != Framework::Uninformed)
+    sensorPositions_ = lawnmowerPositions(scenario.sensor.start, scenario.sensor.path, scenario.sensor.horizon);
   if (framework != Framework::Uninformed && codebook == nullptr)
     throw std::invalid_argument("the AS and FI frameworks need a codebook");
   // pi*_{-1}: the plan on the prior, before any measurement.
@@ -134,39 +132,43 @@ PlanPacket ActorAgent::beginStep() {
   packet.step = static_cast<std::uint32_t>(step_);
   packet.actorPosition = position_;
   packet.path = toCells(grid, plan_);
-  packet.appliedSteps = newlyApplied_;
-  newlyApplied_.clear();
+  packet.ackedStep = lastApplied_;
+  stepPlanPath_ = packet.path;
   return packet;
+}
+
+PlanFrame ActorAgent::encodePlan(const PlanPacket& plan) const {
+  // The Sensor holds the plan it answered with the abstraction we acknowledge.
+  const std::vector<Cell>* reference = lastApplied_ ? &lastAppliedPlanPath_ : nullptr;
+  return PlanFrame{plan.step, encodePlanBody(plan, reference, truth_.shape())};
 }
 
 std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& packet) {
   if (framework_ == Framework::Uninformed) return Rejection{"the U framework takes no abstraction"};
-  if (packet.step != static_cast<std::uint32_t>(step_)) {
-    const bool seen = packet.step < appliedStep_.size() && appliedStep_[packet.step];
-    return Rejection{(seen ? "duplicate of step " : "step out of order: got ") + std::to_string(packet.step) +
-                     ", expected " + std::to_string(step_)};
-  }
-  if (current_.informed || (packet.step < appliedStep_.size() && appliedStep_[packet.step]))
-    return Rejection{"duplicate abstraction for step " + std::to_string(packet.step)};
-  if (packet.step >= appliedStep_.size())
+  if (packet.step != static_cast<std::uint32_t>(step_))
+    return Rejection{"abstraction for step " + std::to_string(packet.step) + " at step " + std::to_string(step_)};
+  if (current_.informed) return Rejection{"duplicate abstraction for step " + std::to_string(packet.step)};
+  if (packet.step >= sensorPositions_.size())
     return Rejection{"abstraction for step " + std::to_string(packet.step) + " beyond the Sensor's horizon " +
-                     std::to_string(appliedStep_.size())};
+                     std::to_string(sensorPositions_.size())};
   const auto start = Clock::now();
+  const Cell sensorPosition = sensorPositions_[packet.step];
   DecodedAbstraction decoded;
-  if (auto rejection = decodeAbstraction(packet, truth_.shape(), *codebook_, framework_, scenario_.bits, decoded))
+  if (auto rejection =
+          decodeAbstraction(packet, sensorPosition, truth_.shape(), *codebook_, framework_, scenario_.bits, decoded))
     return rejection;
   const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
   for (std::size_t i = 0; i < decoded.rows.size(); ++i)
     decoder_->addAverage(decoded.rows[i].cells, quantizer_.decode(decoded.codes[i]), variance);
   current_.decoderMs += millisecondsSince(start);
   current_.informed = true;
-  current_.sensorPosition = packet.sensorPosition;
+  current_.sensorPosition = sensorPosition;
   current_.theta = decoded.theta;
   current_.k = static_cast<int>(decoded.rows.size());
   current_.bits = decoded.bits;
   current_.payloadBytes = packet.payload.size();
-  appliedStep_[packet.step] = 1;
-  newlyApplied_.push_back(packet.step);
+  lastApplied_ = packet.step;
+  lastAppliedPlanPath_ = stepPlanPath_;
   return std::nullopt;
 }
 
@@ -174,7 +176,7 @@ PlanPacket ActorAgent::finishedPacket() const {
   PlanPacket packet;
   packet.step = static_cast<std::uint32_t>(step_);
   packet.actorPosition = position_;
-  packet.appliedSteps = newlyApplied_;
+  packet.ackedStep = lastApplied_;
   packet.finished = true;
   return packet;
 }
@@ -226,35 +228,27 @@ SensorAgent::SensorAgent(const Scenario& scenario, const GridMap& truth, const C
   if (framework == Framework::Uninformed) throw std::invalid_argument("the U framework runs no Sensor");
 }
 
-std::optional<Rejection> SensorAgent::checkPlan(const PlanPacket& plan, std::uint32_t expectedStep) const {
-  const GridShape& grid = truth_.shape();
-  if (plan.finished) return std::nullopt;
-  if (plan.step != expectedStep)
-    return Rejection{(plan.step < expectedStep ? "stale or duplicate plan for step " : "plan out of order: step ") +
-                     std::to_string(plan.step) + ", expected " + std::to_string(expectedStep)};
-  if (!grid.contains(plan.actorPosition)) return Rejection{"actor position " + toString(plan.actorPosition) + " is off the map"};
-  for (std::size_t i = 0; i < plan.path.size(); ++i) {
-    if (!grid.contains(plan.path[i])) return Rejection{"path cell " + std::to_string(i) + " is off the map"};
-    if (i > 0 && !adjacent(plan.path[i - 1], plan.path[i]))
-      return Rejection{"path is not 4-connected at cell " + std::to_string(i)};
-  }
-  if (!plan.path.empty() && plan.path.front() != plan.actorPosition)
-    return Rejection{"path does not start at the actor position"};
-  for (std::uint32_t s : plan.appliedSteps) {
-    if (s >= expectedStep) return Rejection{"plan confirms abstraction step " + std::to_string(s) + " not yet sent"};
-  }
-  return std::nullopt;
+std::optional<Rejection> SensorAgent::decodePlan(const PlanFrame& frame, PlanPacket& out) const {
+  const auto lookup = [this](std::uint32_t step) -> const std::vector<Cell>* {
+    const auto it = answeredPaths_.find(step);
+    return it == answeredPaths_.end() ? nullptr : &it->second;
+  };
+  return decodePlanBody(frame, truth_.shape(), lookup, out);
 }
 
-void SensorAgent::applyConfirmed(const std::vector<std::uint32_t>& steps) {
-  const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
-  for (std::uint32_t s : steps) {
-    auto it = sent_.find(s);
-    if (it == sent_.end()) continue;  // already applied, or never sent
-    for (std::size_t i = 0; i < it->second.rows.size(); ++i)
-      mirror_.addAverage(it->second.rows[i].cells, it->second.values[i], variance);
-    sent_.erase(it);
+void SensorAgent::applyAcknowledged(std::uint32_t planStep, const std::optional<std::uint32_t>& ackedStep) {
+  // Stop-and-wait (docs/protocol.md): the Actor applies an abstraction only at its own step, so of
+  // the abstractions sent before this plan it applied exactly the acknowledged one, if any.
+  if (ackedStep) {
+    const auto it = sent_.find(*ackedStep);
+    if (it != sent_.end()) {
+      const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
+      for (std::size_t i = 0; i < it->second.rows.size(); ++i)
+        mirror_.addAverage(it->second.rows[i].cells, it->second.values[i], variance);
+    }
+    answeredPaths_.erase(answeredPaths_.begin(), answeredPaths_.lower_bound(*ackedStep));
   }
+  sent_.erase(sent_.begin(), sent_.lower_bound(planStep));
 }
 
 void SensorAgent::addActorOverlap(const std::vector<int>& cells) {
@@ -271,7 +265,8 @@ void SensorAgent::addActorOverlap(const std::vector<int>& cells) {
 AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   const GridShape& grid = truth_.shape();
   const auto start = Clock::now();
-  applyConfirmed(plan.appliedSteps);
+  applyAcknowledged(plan.step, plan.ackedStep);
+  answeredPaths_[plan.step] = plan.path;
   const std::vector<int> actorCells = windowCells(grid, scenario_.actor.window, plan.actorPosition);
   for (int j : actorCells) ++actorReadings_[static_cast<std::size_t>(j)];
   addActorOverlap(actorCells);
@@ -307,7 +302,6 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   }
   AbstractionPacket packet;
   packet.step = plan.step;
-  packet.sensorPosition = here;
   packet.payload = encodePayload(theta, codes, framework_, scenario_.bits);
   sent_[plan.step] = std::move(sent);
   lastTheta_ = theta;

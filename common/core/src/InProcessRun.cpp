@@ -14,14 +14,17 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
     const PlanPacket plan = actor.beginStep();
     double encoderMs = 0.0;
     if (sensor && plan.step < static_cast<std::uint32_t>(sensor->horizon())) {
-      if (auto problem = sensor->checkPlan(plan, plan.step)) throw std::logic_error("in-process plan rejected: " + problem->reason);
-      const AbstractionPacket packet = sensor->respond(plan);
+      // The plan goes through its wire coding, as over DDS.
+      PlanPacket received;
+      if (auto problem = sensor->decodePlan(actor.encodePlan(plan), received))
+        throw std::logic_error("in-process plan rejected: " + problem->reason);
+      const AbstractionPacket packet = sensor->respond(received);
       encoderMs = sensor->lastEncoderMs();
       if (auto problem = actor.applyAbstraction(packet))
         throw std::logic_error("in-process abstraction rejected: " + problem->reason);
-      result.sensorPositions.push_back(packet.sensorPosition);
     }
     StepRecord record = actor.endStep();
+    if (record.informed) result.sensorPositions.push_back(record.sensorPosition);
     record.encoderMs = encoderMs;
     result.steps.push_back(record);
   }

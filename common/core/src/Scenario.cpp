@@ -99,6 +99,9 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   requirePositive(s, s.actor.noiseVariance, "actor.noise_variance");
   requirePositive(s, s.channel.noiseVariance, "channel.noise_variance");
   requirePositive(s, s.channel.timeoutSeconds, "channel.timeout");
+  requirePositive(s, s.channel.resendSeconds, "channel.resend");
+  if (s.channel.resendSeconds > s.channel.timeoutSeconds)
+    reject(s, "channel.resend", "must not exceed channel.timeout (" + std::to_string(s.channel.timeoutSeconds) + " s)");
   requirePositive(s, s.encoder.sigma, "encoder.sigma");
   if (!(s.encoder.lambdaPerCell >= 0.0)) reject(s, "encoder.lambda_per_cell", "must be >= 0");
   if (s.actor.maxSteps < 0) reject(s, "actor.max_steps", "must be >= 0 (0: 4 * (rows + cols))");

@@ -39,6 +39,7 @@ const std::vector<std::string> kKeys = {
     "sensor.path.lane_spacing",
     "channel.noise_variance",
     "channel.timeout",
+    "channel.resend",
     "planner.epsilon",
     "planner.a",
     "prior.mean",
@@ -227,6 +228,7 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
 
   s.channel.noiseVariance = get<double>(root, "channel.noise_variance", s.channel.noiseVariance, path, "a number");
   s.channel.timeoutSeconds = get<double>(root, "channel.timeout", s.channel.timeoutSeconds, path, "a number (seconds)");
+  s.channel.resendSeconds = get<double>(root, "channel.resend", s.channel.resendSeconds, path, "a number (seconds)");
   s.planner.epsilon = get<double>(root, "planner.epsilon", s.planner.epsilon, path, "a number");
   s.planner.a = get<double>(root, "planner.a", s.planner.a, path, "a number");
   s.priorMean = get<double>(root, "prior.mean", s.priorMean, path, "a number");

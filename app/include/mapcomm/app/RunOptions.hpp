@@ -21,6 +21,8 @@ struct RunOptions {
   std::string logLevel = "info";
   double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
   double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
+  std::string session;                    // --session NAME: pair only with a peer of that name
+  int waitForReaders = 1;                 // readers each data writer waits for before the run
 };
 
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a

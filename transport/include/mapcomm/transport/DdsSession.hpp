@@ -1,32 +1,35 @@
 #pragma once
 // One robot's DDS endpoint: a DomainParticipant made from an XML profile, the three topics and
-// the writers / readers its role needs. Fast DDS stays behind a pimpl, so including this header
-// does not pull the Fast DDS headers into the programs.
+// the writers / readers its role needs. Fast DDS and the generated wire types stay behind a pimpl,
+// so including this header pulls in neither.
 //
-// Topics and QoS (both sides must use this class, or the same QoS, to match):
-//   "mapcomm_abstraction" (msg::Abstraction, Sensor -> Actor)  RELIABLE, VOLATILE, KEEP_LAST 64
-//   "mapcomm_plan"        (msg::Plan,        Actor -> Sensor)  RELIABLE, VOLATILE, KEEP_LAST 64
-//   "mapcomm_hello"       (msg::Hello,       both ways)        RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1
-// Writers send heartbeats every 100 ms (Fast DDS default: 3 s), so a lost datagram is repaired
-// within about one heartbeat period instead of stalling the lock-step loop for seconds.
-// Depth 64 on the data topics: the loop is lock-step (one sample per step and direction), so
-// only one or two samples are normally outstanding; 64 leaves room for a reader that falls
-// behind for a while (a slow planning step, a retransmission burst) before KEEP_LAST would drop
-// an unacknowledged sample, while bounding memory. KEEP_ALL would instead block the writer
-// forever on a dead peer.
-// Data topics are VOLATILE: samples written before the peer's reader is matched are not kept
-// for it. Exchange Hello first, then waitForMatch(), then data.
+// Topics and their QoS. Each topic takes its writer and reader QoS from the profile file's
+// data_writer / data_reader profile named after the topic, else the built-in default below
+// (config/dds/README.md). Both sides must use the same profile file, or the QoS may not match.
+//   topic                 sample (direction)              built-in default
+//   "mapcomm_abstraction" Abstraction (Sensor -> Actor)   BEST_EFFORT, VOLATILE, KEEP_LAST 8
+//   "mapcomm_plan"        Plan        (Actor -> Sensor)   BEST_EFFORT, VOLATILE, KEEP_LAST 8
+//   "mapcomm_hello"       Hello       (both ways)         RELIABLE, TRANSIENT_LOCAL, writer KEEP_LAST 1,
+//                                                         reader KEEP_LAST 16, heartbeat 100 ms
+// The data topics need no DDS reliability: the programs acknowledge and resend themselves
+// (docs/protocol.md), which costs fewer bytes than RTPS heartbeats and acknacks.
 //
-// Threading: call the member functions from one thread. Receives block (no busy waiting) up to
-// their timeout. Samples written by this session itself (same participant) are skipped.
+// Pairing: after the handshake, bindPartner() makes the session stamp its data samples with the
+// pair's session id and accept data samples only with that id from the partner's participant;
+// the others are dropped and counted (foreignSamples()).
+//
+// Threading: call the member functions from one thread. Receives block (no busy waiting) until a
+// sample arrives, the deadline passes or the stop predicate turns true (checked every 100 ms).
+// Samples written by this session itself (same participant) are skipped.
+#include <array>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "mapcomm.h"  // generated wire types, for the raw writes
-#include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/transport/DdsConfig.hpp"
 #include "mapcomm/transport/Hello.hpp"
@@ -42,18 +45,33 @@ std::string toString(Role role);
 enum class Topic { Abstraction, Plan, Hello };
 std::string topicName(Topic topic);  // "mapcomm_abstraction", "mapcomm_plan", "mapcomm_hello"
 
-enum class ReceiveCode { Ok, Timeout, Malformed };
+enum class ReceiveCode { Ok, Timeout, Malformed, Stopped };
 struct ReceiveStatus {
   ReceiveCode code = ReceiveCode::Timeout;
   std::string error;  // why the sample was refused (Malformed only)
   bool ok() const { return code == ReceiveCode::Ok; }
 };
 
+/// How long a receive may wait: until `deadline`, or until `stop` (if set) returns true.
+struct Wait {
+  std::chrono::steady_clock::time_point deadline;
+  std::function<bool()> stop;
+  static Wait atMost(std::chrono::milliseconds timeout, std::function<bool()> stop = {}) {
+    return Wait{std::chrono::steady_clock::now() + timeout, std::move(stop)};
+  }
+  bool stopped() const { return stop && stop(); }
+  bool expired() const { return std::chrono::steady_clock::now() >= deadline; }
+};
+
+/// A participant's identity on the domain (its RTPS GUID prefix).
+using ParticipantKey = std::array<std::uint8_t, 12>;
+
 class DdsSession {
  public:
   /// Validates `config` (std::invalid_argument) and creates every DDS entity; throws
-  /// std::runtime_error naming what failed (profile not loadable, no participant profile
-  /// "mapcomm_participant" in it, participant / topic / writer / reader creation).
+  /// std::runtime_error naming what failed (profile file not loadable or with an unknown topic
+  /// profile, no participant profile "mapcomm_participant" in it, participant / topic / writer /
+  /// reader creation, naming the topic profile whose QoS Fast DDS refused).
   /// One profile file per process: Fast DDS keeps XML profiles in a process-wide registry by
   /// name, so every session of a process must use the profile file of the first one (else
   /// std::runtime_error). Sessions may differ in domain and initial peers.
@@ -64,34 +82,38 @@ class DdsSession {
 
   Role role() const;
   int domain() const;
+  ParticipantKey participantKey() const;
+
+  /// From now on data samples carry `session`, and only data samples with `session` from the
+  /// participant `partner` are received.
+  void bindPartner(const ParticipantKey& partner, std::uint32_t session);
 
   // ---- Sending. Throw std::logic_error if the role has no writer for the topic, and
-  // std::runtime_error if the write fails. A write does not wait for delivery (see flush()).
-  void sendAbstraction(const AbstractionPacket& packet);  // precondition: see toWire()
-  void sendPlan(const PlanPacket& packet);                // precondition: see toWire()
+  // std::runtime_error if the write fails. A write does not wait for delivery.
+  void sendAbstraction(const AbstractionPacket& packet);
+  void sendPlan(const PlanFrame& frame);
   void sendHello(const HelloInfo& hello);
-  /// Publishes an arbitrary sample without encoding or checks (tests: inject malformed data).
-  void writeRawAbstraction(const msg::Abstraction& sample);
-  void writeRawPlan(const msg::Plan& sample);
 
-  // ---- Receiving. Waits up to `timeout` for the next sample from another participant.
-  // Ok: `out` holds it. Malformed: a sample arrived but failed fromWire(); `out` is unspecified
-  // and the sample is consumed. Timeout: nothing arrived. std::logic_error if the role has no
-  // reader for the topic.
-  ReceiveStatus receiveAbstraction(AbstractionPacket& out, std::chrono::milliseconds timeout,
-                                   const std::optional<GridShape>& grid = std::nullopt);
-  ReceiveStatus receivePlan(PlanPacket& out, const GridShape& grid, std::chrono::milliseconds timeout);
-  ReceiveStatus receiveHello(HelloInfo& out, std::chrono::milliseconds timeout);
+  // ---- Receiving: the next sample from another participant within `wait`. Ok: `out` holds it.
+  // Malformed: a sample arrived but failed fromWire(); `out` is unspecified and the sample is
+  // consumed. Timeout / Stopped: nothing arrived before the deadline / the stop request.
+  // std::logic_error if the role has no reader for the topic.
+  ReceiveStatus receiveAbstraction(AbstractionPacket& out, const Wait& wait);
+  ReceiveStatus receivePlan(PlanFrame& out, const Wait& wait);
+  ReceiveStatus receiveHello(HelloInfo& out, ParticipantKey& sender, const Wait& wait);
 
-  /// Waits until the writer of `topic` has matched at least one reader of another participant
-  /// (from then on its samples reach that reader reliably). False on timeout. std::logic_error if
-  /// the role has no writer for the topic.
-  bool waitForMatch(Topic topic, std::chrono::milliseconds timeout);
-  /// The same for every writer of the role, within one overall timeout.
-  bool waitForMatch(std::chrono::milliseconds timeout);
-  /// Waits until every matched reader has acknowledged every sample written so far (call before
-  /// destruction so the last samples are not lost). False on timeout.
+  /// Waits until every writer of the role has matched a reader of the participant `partner`.
+  bool waitForMatch(const ParticipantKey& partner, const Wait& wait);
+  /// Waits until every writer of the role has matched at least `count` readers of other
+  /// participants (a monitor or recorder that must see every sample: --wait-for-readers).
+  bool waitForReaders(int count, const Wait& wait);
+  /// Waits until every matched reader has acknowledged every reliable sample written so far
+  /// (best-effort writers have nothing to wait for). False on timeout.
   bool flush(std::chrono::milliseconds timeout);
+
+  /// Data samples dropped because they carried another session id or came from a participant
+  /// other than the partner.
+  int foreignSamples() const;
 
   /// CDR size in bytes (serializedSize(), incl. the 4-byte encapsulation) of the last abstraction
   /// sample sent / received (including malformed ones received); 0 before the first.
@@ -102,6 +124,7 @@ class DdsSession {
   static std::optional<std::string> processProfileFile();
 
  private:
+  friend struct DdsSessionTestAccess;  // transport/testing: raw writes for fault injection
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

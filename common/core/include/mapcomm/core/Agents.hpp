@@ -26,6 +26,7 @@
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
 #include "mapcomm/core/PathWeights.hpp"
+#include "mapcomm/core/PlanCoding.hpp"
 #include "mapcomm/core/Quantizer.hpp"
 #include "mapcomm/core/Scenario.hpp"
 
@@ -49,11 +50,6 @@ struct StepRecord {
   double enteredCost = 0.0;     // x_p + a (true x) of the cell entered at the end of the step
 };
 
-/// Packet-level problems are values, never exceptions (see Agents.cpp for the checks).
-struct Rejection {
-  std::string reason;
-};
-
 class ActorAgent {
  public:
   /// `codebook` may be null only for Framework::Uninformed. `truth` is the map the Actor's
@@ -68,11 +64,15 @@ class ActorAgent {
   Cell position() const { return position_; }
   Cell goal() const { return goal_; }
 
+  /// Measures, and returns the plan for this step (it acknowledges the last abstraction applied).
   PlanPacket beginStep();
+  /// The plan's body on the wire, coded against the plan the acknowledged abstraction answered.
+  /// Precondition: `plan` came from beginStep() or finishedPacket() of this agent.
+  PlanFrame encodePlan(const PlanPacket& plan) const;
   /// Checks and fuses the packet for the current step. On rejection nothing in the estimate
   /// changes. Call after beginStep, before endStep.
   std::optional<Rejection> applyAbstraction(const AbstractionPacket& packet);
-  /// The final plan packet (finished = true) to send when done.
+  /// The final plan packet (finished = true): the Actor needs no more abstractions.
   PlanPacket finishedPacket() const;
   StepRecord endStep();
 
@@ -95,8 +95,10 @@ class ActorAgent {
   Cell position_;
   Cell goal_;
   std::vector<int> plan_;                 // pi*_{t-1}
-  std::vector<std::uint32_t> newlyApplied_;
-  std::vector<char> appliedStep_;         // by abstraction step
+  std::vector<Cell> sensorPositions_;     // p^S_0 .. p^S_{T^S-1} (the Sensor's known path)
+  std::vector<Cell> stepPlanPath_;        // the path sent in this step's plan
+  std::optional<std::uint32_t> lastApplied_;  // step of the last abstraction applied
+  std::vector<Cell> lastAppliedPlanPath_; // the path of the plan that abstraction answered
   std::vector<int> traversed_;
   double accumulatedCost_ = 0.0;
   bool done_ = false;
@@ -110,10 +112,12 @@ class SensorAgent {
               std::uint64_t seed);
 
   int horizon() const { return scenario_.sensor.horizon; }
-  /// Checks a plan packet for step `expectedStep` (order, positions on the map, a 4-connected
-  /// path). Returns the problem, or nothing if it is usable.
-  std::optional<Rejection> checkPlan(const PlanPacket& plan, std::uint32_t expectedStep) const;
-  /// Steps 2 of the loop for plan.step (precondition: checkPlan passed, step < horizon()).
+  /// Decodes a plan frame (against the plans this Sensor answered) and checks it. Ordering is the
+  /// caller's: see docs/protocol.md. Returns the problem, or nothing if `out` is usable.
+  std::optional<Rejection> decodePlan(const PlanFrame& frame, PlanPacket& out) const;
+  /// Step 2 of the loop for plan.step: applies the acknowledged abstraction to the mirror, senses,
+  /// selects and encodes. Preconditions: decodePlan accepted `plan`, plan.step < horizon(), and
+  /// plan.step is later than every step answered so far (respond is called once per step).
   AbstractionPacket respond(const PlanPacket& plan);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
@@ -127,7 +131,7 @@ class SensorAgent {
     std::vector<AbstractionRow> rows;
     std::vector<double> values;  // dequantised values as sent
   };
-  void applyConfirmed(const std::vector<std::uint32_t>& steps);
+  void applyAcknowledged(std::uint32_t planStep, const std::optional<std::uint32_t>& ackedStep);
   void addActorOverlap(const std::vector<int>& cells);
 
   const Scenario& scenario_;
@@ -142,21 +146,23 @@ class SensorAgent {
   std::vector<Cell> positions_;
   std::vector<int> actorReadings_;    // Actor's readings per cell, from its reported positions
   std::vector<int> mirroredReadings_; // of those, how many the mirror holds
-  std::map<std::uint32_t, SentAbstraction> sent_;
+  std::map<std::uint32_t, SentAbstraction> sent_;       // sent, not yet acknowledged
+  std::map<std::uint32_t, std::vector<Cell>> answeredPaths_;  // plan paths, for delta decoding
   double lastEncoderMs_ = 0.0;
   int lastTheta_ = -1;
   std::vector<double> lastCosts_;
 };
 
-/// Decodes a packet's payload for a known template count/bit layout: returns theta and the
-/// codes, or a rejection (index out of range, length not ceil(n/8) for that template here).
+/// Decodes a packet's payload for a known template count/bit layout, at the Sensor position
+/// `sensorPosition`: returns theta and the codes, or a rejection (index out of range, length not
+/// ceil(n/8) for that template here).
 struct DecodedAbstraction {
   int theta = -1;
   std::vector<AbstractionRow> rows;
   std::vector<std::uint32_t> codes;
   long long bits = 0;
 };
-std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const GridShape& grid,
+std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const Cell& sensorPosition, const GridShape& grid,
                                            const Codebook& codebook, Framework framework, const BitParams& bits,
                                            DecodedAbstraction& out);
 

@@ -1,30 +1,47 @@
 #pragma once
-// Transport-independent messages between the robots. The DDS adapter (transport/) converts
-// them one-to-one to and from the IDL types; the in-process loop passes them directly, so both
-// runs go through the same bit packing and validation.
+// Transport-independent messages between the robots (docs/protocol.md). The DDS adapter
+// (transport/) carries them with a session id; the in-process loop passes them directly. Both go
+// through the same bit packing (PlanCoding, encodePayload) and validation.
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "mapcomm/core/GridMap.hpp"
 
 namespace mapcomm {
 
-/// Sensor -> Actor at step t: the abstraction theta_t of the Sensor's window, bit-packed.
+/// Sensor -> Actor at step t: the abstraction theta_t of the Sensor's window at p^S_t, bit-packed.
 /// payload = theta in n_a bits (omitted in FI), then the k quantised values in n_m bits each,
-/// most significant bit first, zero-padded to whole bytes: ceil(n / 8) bytes.
+/// most significant bit first, zero-padded to whole bytes: ceil(n / 8) bytes. An empty payload
+/// is the Sensor's "bye", its answer to a finished plan. p^S_t is not sent: both robots derive it
+/// from the scenario's lawnmower path.
 struct AbstractionPacket {
   std::uint32_t step = 0;
-  Cell sensorPosition;
   std::vector<std::uint8_t> payload;
+
+  bool isBye() const { return payload.empty(); }
 };
 
-/// Actor -> Sensor at step t: the Actor's position p^A_t and its previous plan pi*_{t-1}.
+/// Actor -> Sensor at step t: the Actor's position p^A_t, its previous plan pi*_{t-1} and the
+/// acknowledgement of the last abstraction it applied.
 struct PlanPacket {
   std::uint32_t step = 0;
   Cell actorPosition;
-  std::vector<Cell> path;                    // pi*_{t-1}, from p^A_t to the goal
-  std::vector<std::uint32_t> appliedSteps;   // abstraction steps applied since the last plan
-  bool finished = false;                     // the Actor has stopped (goal reached or step limit)
+  std::vector<Cell> path;                  // pi*_{t-1}, from p^A_t to the goal (empty: no path)
+  std::optional<std::uint32_t> ackedStep;  // step of the last abstraction applied, if any
+  bool finished = false;                   // the Actor needs no more abstractions
+};
+
+/// The plan as it travels: its step and its bit-packed body (PlanCoding.hpp).
+struct PlanFrame {
+  std::uint32_t step = 0;
+  std::vector<std::uint8_t> body;
+};
+
+/// Packet-level problems are values, never exceptions.
+struct Rejection {
+  std::string reason;
 };
 
 }  // namespace mapcomm

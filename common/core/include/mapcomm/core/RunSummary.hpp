@@ -25,7 +25,10 @@ struct RunSummary {
   long long packedBytesTotal = 0;    // bit-packed payloads of all applied abstractions
   long long payloadBytesTotal = 0;   // serialized (CDR) samples of all applied abstractions
   int messages = 0;                  // abstractions applied
-  int rejectedSamples = 0;
+  int rejectedSamples = 0;          // malformed, inconsistent, or for a past-unseen / future step
+  int duplicateSamples = 0;         // resent or stale samples of steps already handled (ignored)
+  int foreignSamples = 0;           // samples of another session (another pair on the domain)
+  int planResends = 0;              // plans sent again because no abstraction came in time
   int sensorTimeouts = 0;
   Percentiles decoderMs, encoderMs, plannerMs;
 };

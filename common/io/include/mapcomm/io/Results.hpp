@@ -1,5 +1,7 @@
 #pragma once
 // Result files of one run, written into an output folder (each file atomically).
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@ struct RunOutput {
   std::vector<double> finalEstimate;  // projected, row-major
   std::vector<int> actorTraversed;    // linear indices of the cells the Actor entered
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
+  std::optional<std::uint32_t> sensorSeed;  // the paired Sensor's seed (DDS runs)
 };
 
 /// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv and final_map.png.
