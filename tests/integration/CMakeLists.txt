@@ -18,6 +18,7 @@ set(MAPCOMM_SYSTEM_TESTS
   malformed_samples_rejected
   stop_signal_writes_results
   two_namespaces
+  loss_same_result
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

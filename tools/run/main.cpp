@@ -14,6 +14,7 @@
 #include <fstream>
 #include <filesystem>
 #include <iostream>
+#include <random>
 #include <thread>
 
 #include "ResultsMerge.hpp"
@@ -77,7 +78,8 @@ std::string lastLine(const fs::path& log) {
 
 int main(int argc, char** argv) {
   CLI::App cli{"mapcomm-run: run the Actor and the Sensor as two processes over DDS on this host"};
-  std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info";
+  std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session;
+  int waitForReaders = 1;
   long long seed = 1;
   double timeoutSeconds = 900;
   std::vector<std::string> overrides;
@@ -90,6 +92,11 @@ int main(int argc, char** argv) {
   cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or the loopback profile)");
   cli.add_option("--timeout", timeoutSeconds, "seconds before both programs are stopped");
   cli.add_option("--log-level", logLevel, "error, warn, info or debug (for both programs)");
+  cli.add_option("--session", session,
+                 "session name both programs pair on (default: one drawn at random, so that runs sharing a DDS "
+                 "domain never pair across)");
+  cli.add_option("--wait-for-readers", waitForReaders,
+                 "each data writer waits for N readers before the first step: the peer plus N-1 monitors");
   CLI11_PARSE(cli, argc, argv);
   mapcomm::app::setLog("mapcomm-run", mapcomm::app::LogLevel::Info);
   try {
@@ -102,6 +109,8 @@ int main(int argc, char** argv) {
                                     "--out", outDir, "--log-level", logLevel};
     if (!domain.empty()) common.insert(common.end(), {"--domain", domain});
     if (!profile.empty()) common.insert(common.end(), {"--profile", profile});
+    if (session.empty()) session = "run-" + std::to_string(getpid()) + "-" + std::to_string(std::random_device{}());
+    common.insert(common.end(), {"--session", session, "--wait-for-readers", std::to_string(waitForReaders)});
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
 
