@@ -53,13 +53,16 @@ class SensorLink {
         if (status.code == ReceiveCode::Timeout || status.code == ReceiveCode::Stopped) break;
         if (status.code == ReceiveCode::Malformed) {
           reject(frame.step, "a malformed abstraction sample: " + status.error);
+        } else if (lastApplied_ && packet.step == *lastApplied_) {
+          ++counters_.duplicateSamples;  // a resend of the abstraction we applied last: ignored
         } else if (packet.step < frame.step) {
-          ++counters_.duplicateSamples;  // a resend of an earlier step, already handled
+          reject(frame.step, "an abstraction for the past step " + std::to_string(packet.step));
         } else if (packet.step > frame.step) {
           reject(frame.step, "an abstraction for the future step " + std::to_string(packet.step));
         } else if (auto rejection = apply(packet)) {
           reject(frame.step, "an abstraction: " + rejection->reason);
         } else {
+          lastApplied_ = packet.step;
           return true;
         }
       }
@@ -82,6 +85,7 @@ class SensorLink {
   }
 
   transport::DdsSession& session_;
+  std::optional<std::uint32_t> lastApplied_;
   milliseconds resend_, timeout_;
   RunSummary& counters_;
 };

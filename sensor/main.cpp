@@ -167,7 +167,9 @@ int run(const app::RunOptions& options) {
       continue;
     }
     if (plan.step < expected) {
-      ++counters.duplicates;
+      ++counters.rejected;
+      app::logWarn("rejected a plan for the past step " + std::to_string(plan.step) + " (expected " +
+                   std::to_string(expected) + ")");
       continue;
     }
     if (plan.step > expected || plan.step >= horizon) {
