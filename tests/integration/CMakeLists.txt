@@ -19,6 +19,7 @@ set(MAPCOMM_SYSTEM_TESTS
   stop_signal_writes_results
   two_namespaces
   loss_same_result
+  concurrent_pairs
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

@@ -143,6 +143,7 @@ DdsConfig resolveDdsConfig(const DdsOverrides& explicitValues, const EnvLookup& 
   } else if (auto value = lookup(env, kPeersEnv)) {
     config.initialPeers = parsePeers(*value, kPeersEnv);
   }
+  if (!explicitValues.sessionName.empty()) config.partition = "mapcomm/" + explicitValues.sessionName;
   return config;
 }
 

@@ -353,8 +353,16 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
   impl_->createTopic(Topic::Abstraction, fdds::TypeSupport(new msg::AbstractionPubSubType()));
   impl_->createTopic(Topic::Plan, fdds::TypeSupport(new msg::PlanPubSubType()));
   impl_->createTopic(Topic::Hello, fdds::TypeSupport(new msg::HelloPubSubType()));
-  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  // A named session gets a partition of its own: its endpoints then match only its pair's, so no
+  // other pair's samples even reach it.
+  fdds::PublisherQos publisherQos = impl_->participant->get_default_publisher_qos();
+  fdds::SubscriberQos subscriberQos = impl_->participant->get_default_subscriber_qos();
+  if (!config.partition.empty()) {
+    publisherQos.partition().push_back(config.partition.c_str());
+    subscriberQos.partition().push_back(config.partition.c_str());
+  }
+  impl_->publisher = impl_->participant->create_publisher(publisherQos);
+  impl_->subscriber = impl_->participant->create_subscriber(subscriberQos);
   if (impl_->publisher == nullptr || impl_->subscriber == nullptr)
     throw std::runtime_error("DDS: cannot create the publisher / subscriber");
   // Readers before writers: a writer's first match then finds a peer's reader ready.

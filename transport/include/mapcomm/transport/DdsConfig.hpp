@@ -33,6 +33,7 @@ struct DdsConfig {
   int domain = 0;                         // 0..kMaxDomain
   std::string profileFile;                // XML file defining participant profile "mapcomm_participant"
   std::vector<std::string> initialPeers;  // IPv4 addresses added to the profile's initial peers
+  std::string partition;                  // DDS partition of every endpoint ("" = the default one)
 };
 
 /// Values given explicitly (as typed, unparsed); std::nullopt = not given.
@@ -40,6 +41,7 @@ struct DdsOverrides {
   std::optional<std::string> domain;
   std::optional<std::string> profileFile;
   std::optional<std::string> initialPeers;  // comma-separated
+  std::string sessionName;                  // the programs' --session NAME: partition "mapcomm/NAME"
 };
 
 /// Environment lookup: returns the variable's value or std::nullopt. Injectable for tests.

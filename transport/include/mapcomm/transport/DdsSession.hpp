@@ -14,7 +14,8 @@
 // The data topics need no DDS reliability: the programs acknowledge and resend themselves
 // (docs/protocol.md), which costs fewer bytes than RTPS heartbeats and acknacks.
 //
-// Pairing: after the handshake, bindPartner() makes the session stamp its data samples with the
+// Pairing: a session name (DdsConfig::partition) puts every endpoint in a DDS partition of that
+// name, so only the endpoints of one pair match. After the handshake, bindPartner() makes the session stamp its data samples with the
 // pair's session id and accept data samples only with that id from the partner's participant;
 // the others are dropped and counted (foreignSamples()).
 //
