@@ -141,7 +141,7 @@ int run(const app::RunOptions& options) {
     }
     const PlanPacket plan = actor.beginStep();
     std::size_t serialized = 0;
-    if (sensorAlive) {
+    if (sensorAlive && actor.exchangeDue()) {
       const bool applied = link->exchange(actor.encodePlan(plan), [&](const AbstractionPacket& packet) {
         return actor.applyAbstraction(packet);
       });

@@ -10,7 +10,9 @@ add_library(mapcomm_core
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp
   core/src/PathWeights.cpp
+  core/src/PayloadCoding.cpp
   core/src/PlanCoding.cpp
+  core/src/WireAwareEncoder.cpp
   core/src/Quantizer.cpp
   core/src/RunSummary.cpp
   core/src/Scenario.cpp

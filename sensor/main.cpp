@@ -115,7 +115,6 @@ int run(const app::RunOptions& options) {
   const milliseconds resend = toMilliseconds(scenario.channel.resendSeconds);
   const milliseconds farewellLinger = 4 * resend;  // after the finished plan: answer its resends
   const std::uint32_t horizon = static_cast<std::uint32_t>(sensor.horizon());
-  std::uint32_t expected = 0;                // the next plan step to answer
   std::optional<AbstractionPacket> answered; // the last abstraction sent, until acknowledged
   milliseconds backstop = 2 * resend;        // doubles after each unprompted resend
   auto resendAt = steady_clock::time_point::max();
@@ -166,6 +165,7 @@ int run(const app::RunOptions& options) {
       sendAbstraction(*answered);
       continue;
     }
+    const std::uint32_t expected = sensor.nextExchange();
     if (plan.step < expected) {
       ++counters.rejected;
       app::logWarn("rejected a plan for the past step " + std::to_string(plan.step) + " (expected " +
@@ -184,7 +184,6 @@ int run(const app::RunOptions& options) {
     answered = packet;
     steps.push_back(SensorStep{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
-    ++expected;
   }
   writeOutput(lostActor && !actorFinished);
   if (app::stopRequested()) {
@@ -192,7 +191,7 @@ int run(const app::RunOptions& options) {
     return 130;
   }
   if (lostActor && !actorFinished) {
-    app::logError("lost the Actor: no plan for step " + std::to_string(expected) + " within " +
+    app::logError("lost the Actor: no plan for step " + std::to_string(sensor.nextExchange()) + " within " +
                   std::to_string(options.peerTimeoutSeconds) + " s");
     return 3;
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mapcomm/core/BitPacking.hpp"
+#include "mapcomm/core/WireAwareEncoder.hpp"
 #include "mapcomm/core/PathWeights.hpp"
 
 namespace mapcomm {
@@ -33,47 +34,6 @@ std::vector<Cell> toCells(const GridShape& grid, const std::vector<int>& path) {
 }
 
 }  // namespace
-
-std::vector<std::uint8_t> encodePayload(int theta, const std::vector<std::uint32_t>& codes, Framework framework,
-                                        const BitParams& bits) {
-  BitWriter writer;
-  if (framework != Framework::FullInformation) writer.write(static_cast<std::uint32_t>(theta), bits.index);
-  for (std::uint32_t code : codes) writer.write(code, bits.value);
-  return writer.bytes();
-}
-
-std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const Cell& sensorPosition,
-                                           const GridShape& grid, const Codebook& codebook, Framework framework,
-                                           const BitParams& bits, DecodedAbstraction& out) {
-  if (!grid.contains(sensorPosition)) return Rejection{"sensor position " + toString(sensorPosition) + " is off the map"};
-  BitReader reader(packet.payload);
-  std::uint32_t theta = 0;
-  if (framework == Framework::FullInformation) {
-    theta = static_cast<std::uint32_t>(codebook.fullResolutionIndex());
-  } else if (!reader.read(bits.index, theta)) {
-    return Rejection{"payload of " + std::to_string(packet.payload.size()) + " bytes has no template index"};
-  }
-  if (theta >= static_cast<std::uint32_t>(codebook.size()))
-    return Rejection{"template index " + std::to_string(theta) + " out of range (codebook has " +
-                     std::to_string(codebook.size()) + ")"};
-  std::vector<AbstractionRow> rows = abstractionRows(grid, codebook, static_cast<int>(theta), sensorPosition);
-  const long long expectedBits =
-      static_cast<long long>(rows.size()) * bits.value + (framework == Framework::FullInformation ? 0 : bits.index);
-  if (packet.payload.size() != bytesForBits(expectedBits))
-    return Rejection{"payload has " + std::to_string(packet.payload.size()) + " bytes, template " +
-                     std::to_string(theta) + " at " + toString(sensorPosition) + " needs " +
-                     std::to_string(bytesForBits(expectedBits))};
-  out.codes.clear();
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::uint32_t code = 0;
-    reader.read(bits.value, code);  // length checked above
-    out.codes.push_back(code);
-  }
-  out.theta = static_cast<int>(theta);
-  out.rows = std::move(rows);
-  out.bits = expectedBits;
-  return std::nullopt;
-}
 
 // ---------------------------------------------------------------------------------------------
 ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Codebook* codebook, Framework framework,
@@ -133,6 +93,14 @@ PlanPacket ActorAgent::beginStep() {
   packet.actorPosition = position_;
   packet.path = toCells(grid, plan_);
   packet.ackedStep = lastApplied_;
+  if (framework_ == Framework::WireAware) {
+    if (exchangeDue()) {
+      packet.trail = std::move(trail_);
+      trail_.clear();
+    } else {
+      trail_.push_back(position_);
+    }
+  }
   stepPlanPath_ = packet.path;
   return packet;
 }
@@ -140,7 +108,7 @@ PlanPacket ActorAgent::beginStep() {
 PlanFrame ActorAgent::encodePlan(const PlanPacket& plan) const {
   // The Sensor holds the plan it answered with the abstraction we acknowledge.
   const std::vector<Cell>* reference = lastApplied_ ? &lastAppliedPlanPath_ : nullptr;
-  return PlanFrame{plan.step, encodePlanBody(plan, reference, truth_.shape())};
+  return PlanFrame{plan.step, encodePlanBody(plan, reference, truth_.shape(), framework_ == Framework::WireAware)};
 }
 
 std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& packet) {
@@ -167,6 +135,8 @@ std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& p
   current_.k = static_cast<int>(decoded.rows.size());
   current_.bits = decoded.bits;
   current_.payloadBytes = packet.payload.size();
+  current_.interval = decoded.interval;
+  nextExchange_ = packet.step + static_cast<std::uint32_t>(decoded.interval);
   lastApplied_ = packet.step;
   lastAppliedPlanPath_ = stepPlanPath_;
   return std::nullopt;
@@ -233,7 +203,7 @@ std::optional<Rejection> SensorAgent::decodePlan(const PlanFrame& frame, PlanPac
     const auto it = answeredPaths_.find(step);
     return it == answeredPaths_.end() ? nullptr : &it->second;
   };
-  return decodePlanBody(frame, truth_.shape(), lookup, out);
+  return decodePlanBody(frame, truth_.shape(), lookup, out, framework_ == Framework::WireAware);
 }
 
 void SensorAgent::applyAcknowledged(std::uint32_t planStep, const std::optional<std::uint32_t>& ackedStep) {
@@ -267,17 +237,26 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   const auto start = Clock::now();
   applyAcknowledged(plan.step, plan.ackedStep);
   answeredPaths_[plan.step] = plan.path;
-  const std::vector<int> actorCells = windowCells(grid, scenario_.actor.window, plan.actorPosition);
-  for (int j : actorCells) ++actorReadings_[static_cast<std::size_t>(j)];
-  addActorOverlap(actorCells);
-
+  // The Actor's readings since the last exchange (ASW: along its trail), then the Sensor's own
+  // windows since then (it kept measuring), in step order.
+  auto addActorReadings = [&](const Cell& at) {
+    const std::vector<int> actorCells = windowCells(grid, scenario_.actor.window, at);
+    for (int j : actorCells) ++actorReadings_[static_cast<std::size_t>(j)];
+    addActorOverlap(actorCells);
+  };
+  for (const Cell& at : plan.trail) addActorReadings(at);
+  addActorReadings(plan.actorPosition);
+  const std::uint32_t firstUnsensed = lastExchange_ ? *lastExchange_ + 1 : 0;
+  for (std::uint32_t s = firstUnsensed; s <= plan.step; ++s) {
+    const std::vector<int> sensorCells = windowCells(grid, codebook_.window(), positions_.at(s));
+    for (int j : sensorCells) sensed_.sense(j, truth_.at(j));  // noise-free perception
+    addActorOverlap(sensorCells);
+  }
   const Cell here = positions_.at(plan.step);
-  const std::vector<int> sensorCells = windowCells(grid, codebook_.window(), here);
-  for (int j : sensorCells) sensed_.sense(j, truth_.at(j));  // noise-free perception
-  addActorOverlap(sensorCells);
 
   int theta = codebook_.fullResolutionIndex();
-  if (framework_ == Framework::AbstractionSelection) {
+  int interval = 1;
+  if (sendsTemplateIndex(framework_)) {
     std::vector<int> path;
     path.reserve(plan.path.size());
     for (const Cell& c : plan.path) path.push_back(grid.index(c));
@@ -286,6 +265,14 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
     EncoderChoice choice =
         selectAbstraction(mirror_, sensed_, weights, codebook_, here, variance, scenario_.encoder.lambdaPerCell);
     theta = choice.theta;
+    if (framework_ == Framework::WireAware) {
+      // The next exchange comes before the horizon T^S (the Actor says farewell at T^S).
+      const int stepsLeft = horizon() - 1 - static_cast<int>(plan.step);
+      const WireAwareChoice wire =
+          selectWireAware(choice, scenario_.encoder, scenario_.bits, std::max(1, std::min(scenario_.encoder.maxInterval, stepsLeft)));
+      theta = wire.theta;
+      interval = wire.interval;
+    }
     lastCosts_ = std::move(choice.costs);
   } else {
     lastCosts_.clear();
@@ -302,9 +289,12 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   }
   AbstractionPacket packet;
   packet.step = plan.step;
-  packet.payload = encodePayload(theta, codes, framework_, scenario_.bits);
+  packet.payload = encodePayload(theta, codes, framework_, scenario_.bits, interval);
   sent_[plan.step] = std::move(sent);
+  lastExchange_ = plan.step;
+  nextExchange_ = plan.step + static_cast<std::uint32_t>(interval);
   lastTheta_ = theta;
+  lastInterval_ = interval;
   lastEncoderMs_ = millisecondsSince(start);
   return packet;
 }

@@ -88,6 +88,8 @@ EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, c
   const MapEstimator::SparseRows change = mirror.covarianceTimes(cellsInWindow, deltas);
   EncoderChoice choice;
   choice.costs.assign(static_cast<std::size_t>(templates), baseCost);
+  choice.unsentCost = baseCost;
+  choice.sentCells = sentCells;
   for (std::size_t i = 0; i < change.cells.size(); ++i) {
     const int j = change.cells[i];
     if (!sensed.sensed[static_cast<std::size_t>(j)]) continue;

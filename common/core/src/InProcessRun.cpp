@@ -13,7 +13,7 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
   while (!actor.done()) {
     const PlanPacket plan = actor.beginStep();
     double encoderMs = 0.0;
-    if (sensor && plan.step < static_cast<std::uint32_t>(sensor->horizon())) {
+    if (sensor && plan.step < static_cast<std::uint32_t>(sensor->horizon()) && actor.exchangeDue()) {
       // The plan goes through its wire coding, as over DDS.
       PlanPacket received;
       if (auto problem = sensor->decodePlan(actor.encodePlan(plan), received))

@@ -100,7 +100,7 @@ Cell applyMove(const Cell& from, Move move) {
 }
 
 std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vector<Cell>* reference,
-                                         const GridShape& grid) {
+                                         const GridShape& grid, bool withTrail) {
   checkEncodable(plan, grid);
   BitWriter writer;
   writer.write(plan.finished ? 1 : 0, 1);
@@ -125,11 +125,24 @@ std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vect
     writer.writeGamma(static_cast<std::uint32_t>(plan.path.size() + 1));
     if (!plan.path.empty()) writeMoves(writer, plan.path, 1, plan.path.size() - 1);
   }
+  if (withTrail) {
+    // gamma(count + 1), then per trail cell: 1 bit "moved to the next", and the move if it did.
+    writer.writeGamma(static_cast<std::uint32_t>(plan.trail.size() + 1));
+    for (std::size_t i = 0; i < plan.trail.size(); ++i) {
+      const Cell& next = i + 1 < plan.trail.size() ? plan.trail[i + 1] : plan.actorPosition;
+      if (!grid.contains(plan.trail[i])) throw std::invalid_argument("plan: trail cell " + std::to_string(i) + " is off the map");
+      const bool moved = next != plan.trail[i];
+      writer.write(moved ? 1 : 0, 1);
+      if (moved) writer.write(static_cast<std::uint32_t>(moveBetween(plan.trail[i], next)), 2);
+    }
+  } else if (!plan.trail.empty()) {
+    throw std::invalid_argument("plan: a trail is only sent with withTrail (ASW)");
+  }
   return writer.bytes();
 }
 
 std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape& grid,
-                                        const PlanReferenceLookup& referenceFor, PlanPacket& out) {
+                                        const PlanReferenceLookup& referenceFor, PlanPacket& out, bool withTrail) {
   BitReader reader(frame.body);
   std::uint32_t finished = 0, acked = 0, coding = 0;
   out = PlanPacket{};
@@ -197,6 +210,29 @@ std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape&
       out.path.insert(out.path.end(), tail, reference->end());
     }
     out.actorPosition = out.path.front();
+  }
+  if (withTrail) {
+    std::uint32_t countPlusOne = 0;
+    if (!reader.readGamma(countPlusOne)) return reject(frame, "truncated trail");
+    const std::uint32_t count = countPlusOne - 1;
+    if (reader.remainingBits() < count) return reject(frame, "trail of " + std::to_string(count) + " cells does not fit the body");
+    std::vector<std::optional<Move>> moves(count);
+    for (auto& move : moves) {
+      std::uint32_t moved = 0, code = 0;
+      if (!reader.read(1, moved) || (moved && !reader.read(2, code))) return reject(frame, "truncated trail");
+      if (moved) move = static_cast<Move>(code);
+    }
+    out.trail.assign(count, Cell{});
+    Cell next = out.actorPosition;
+    for (std::uint32_t i = count; i-- > 0;) {  // walk back from the actor position
+      Cell cell = next;
+      if (moves[i]) {
+        const Cell ahead = applyMove(Cell{0, 0}, *moves[i]);
+        cell = Cell{next.row - ahead.row, next.col - ahead.col};
+      }
+      if (!grid.contains(cell)) return reject(frame, "trail cell " + std::to_string(i) + " is off the map");
+      out.trail[i] = next = cell;
+    }
   }
   if (!reader.atPadding()) return reject(frame, "body has " + std::to_string(reader.remainingBits()) + " bits beyond the plan or non-zero padding");
   return std::nullopt;

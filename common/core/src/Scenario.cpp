@@ -45,7 +45,8 @@ Framework parseFramework(const std::string& text) {
   if (lower == "u") return Framework::Uninformed;
   if (lower == "as") return Framework::AbstractionSelection;
   if (lower == "fi") return Framework::FullInformation;
-  throw std::invalid_argument("--framework must be one of u, as, fi, got '" + text + "'");
+  if (lower == "asw") return Framework::WireAware;
+  throw std::invalid_argument("--framework must be one of u, as, fi, asw, got '" + text + "'");
 }
 
 std::string toString(Framework framework) {
@@ -53,6 +54,7 @@ std::string toString(Framework framework) {
     case Framework::Uninformed: return "u";
     case Framework::AbstractionSelection: return "as";
     case Framework::FullInformation: return "fi";
+    case Framework::WireAware: return "asw";
   }
   return "?";
 }
@@ -104,6 +106,10 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
     reject(s, "channel.resend", "must not exceed channel.timeout (" + std::to_string(s.channel.timeoutSeconds) + " s)");
   requirePositive(s, s.encoder.sigma, "encoder.sigma");
   if (!(s.encoder.lambdaPerCell >= 0.0)) reject(s, "encoder.lambda_per_cell", "must be >= 0");
+  if (s.encoder.maxInterval < 1 || s.encoder.maxInterval > 1000)
+    reject(s, "encoder.max_interval", "must be in 1..1000, got " + std::to_string(s.encoder.maxInterval));
+  if (!(s.encoder.messageBits >= 0.0 && s.encoder.messageBits <= 1e9))
+    reject(s, "encoder.message_bits", "must be in 0..1e9 bits");
   if (s.actor.maxSteps < 0) reject(s, "actor.max_steps", "must be >= 0 (0: 4 * (rows + cols))");
   if (s.sensor.horizon < 0) reject(s, "sensor.horizon", "must be >= 0");
   if (!(s.priorMean >= 0.0 && s.priorMean <= 1.0)) reject(s, "prior.mean", "must be in [0, 1]");

@@ -18,12 +18,12 @@ std::string stepsCsv(const std::vector<StepRecord>& steps) {
   std::ostringstream out;
   out << std::setprecision(10);
   out << "step,actor_row,actor_col,goal_row,goal_col,sensor_row,sensor_col,theta,k,bits,payload_bytes,packed_bytes,"
-         "decoder_ms,encoder_ms,planner_ms,entered_cost\n";
+         "decoder_ms,encoder_ms,planner_ms,entered_cost,exchange,interval\n";
   for (const StepRecord& s : steps) {
     out << s.step << ',' << s.actorPosition.row << ',' << s.actorPosition.col << ',' << s.goal.row << ',' << s.goal.col << ','
         << s.sensorPosition.row << ',' << s.sensorPosition.col << ',' << s.theta << ',' << s.k << ',' << s.bits << ','
         << s.serializedBytes << ',' << s.payloadBytes << ',' << s.decoderMs << ',' << s.encoderMs << ',' << s.plannerMs << ','
-        << s.enteredCost << '\n';
+        << s.enteredCost << ',' << (s.informed ? 1 : 0) << ',' << s.interval << '\n';
   }
   return out.str();
 }
@@ -65,6 +65,7 @@ std::string summaryJson(const RunOutput& output) {
       {"payload_bytes_total", s.payloadBytesTotal},
       {"packed_bytes_total", s.packedBytesTotal},
       {"messages", s.messages},
+      {"exchanges", s.messages},
       {"rejected_samples", s.rejectedSamples},
       {"duplicate_samples", s.duplicateSamples},
       {"foreign_samples", s.foreignSamples},

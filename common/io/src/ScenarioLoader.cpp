@@ -45,6 +45,8 @@ const std::vector<std::string> kKeys = {
     "prior.mean",
     "encoder.sigma",
     "encoder.lambda_per_cell",
+    "encoder.max_interval",
+    "encoder.message_bits",
     "bits.value",
     "bits.index",
 };
@@ -171,7 +173,7 @@ std::string canonical(const Scenario& s) {
       << "channel " << s.channel.noiseVariance << "\n"
       << "planner " << s.planner.epsilon << " " << s.planner.a << " prior " << s.priorMean << "\n"
       << "encoder " << s.encoder.sigma << " " << s.encoder.lambdaPerCell << " bits " << s.bits.value << " " << s.bits.index
-      << " decoder " << s.decoder << "\n";
+      << " decoder " << s.decoder << " asw " << s.encoder.maxInterval << " " << s.encoder.messageBits << "\n";
   return out.str();
 }
 
@@ -234,6 +236,8 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   s.priorMean = get<double>(root, "prior.mean", s.priorMean, path, "a number");
   s.encoder.sigma = get<double>(root, "encoder.sigma", s.encoder.sigma, path, "a number (cells)");
   s.encoder.lambdaPerCell = get<double>(root, "encoder.lambda_per_cell", s.encoder.lambdaPerCell, path, "a number");
+  s.encoder.maxInterval = get<int>(root, "encoder.max_interval", s.encoder.maxInterval, path, "an integer (steps)");
+  s.encoder.messageBits = get<double>(root, "encoder.message_bits", s.encoder.messageBits, path, "a number (bits)");
   s.bits.value = get<int>(root, "bits.value", s.bits.value, path, "an integer");
   s.bits.index = get<int>(root, "bits.index", s.bits.index, path, "an integer");
 

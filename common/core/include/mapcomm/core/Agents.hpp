@@ -24,6 +24,7 @@
 #include "mapcomm/core/MapDecoder.hpp"
 #include "mapcomm/core/MapEstimator.hpp"
 #include "mapcomm/core/Messages.hpp"
+#include "mapcomm/core/PayloadCoding.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
 #include "mapcomm/core/PathWeights.hpp"
 #include "mapcomm/core/PlanCoding.hpp"
@@ -41,6 +42,7 @@ struct StepRecord {
   Cell sensorPosition{-1, -1};  // p^S_t of the applied abstraction
   int theta = -1;               // applied template (-1: none)
   int k = 0;                    // compressed cells applied
+  int interval = 0;             // steps from this exchange to the next (0: no exchange this step)
   long long bits = 0;           // n_t
   std::size_t payloadBytes = 0; // bit-packed payload bytes
   std::size_t serializedBytes = 0;  // serialized sample (CDR), set by the transport; 0 in-process
@@ -66,6 +68,9 @@ class ActorAgent {
 
   /// Measures, and returns the plan for this step (it acknowledges the last abstraction applied).
   PlanPacket beginStep();
+  /// Whether this step is an exchange with the Sensor: every step but in ASW, where the last
+  /// abstraction named the next exchange's step. Between exchanges nobody sends or waits.
+  bool exchangeDue() const { return framework_ != Framework::WireAware || static_cast<std::uint32_t>(step_) == nextExchange_; }
   /// The plan's body on the wire, coded against the plan the acknowledged abstraction answered.
   /// Precondition: `plan` came from beginStep() or finishedPacket() of this agent.
   PlanFrame encodePlan(const PlanPacket& plan) const;
@@ -99,6 +104,8 @@ class ActorAgent {
   std::vector<Cell> stepPlanPath_;        // the path sent in this step's plan
   std::optional<std::uint32_t> lastApplied_;  // step of the last abstraction applied
   std::vector<Cell> lastAppliedPlanPath_; // the path of the plan that abstraction answered
+  std::uint32_t nextExchange_ = 0;        // ASW: the step of the next exchange
+  std::vector<Cell> trail_;               // ASW: positions at the steps since the last exchange
   std::vector<int> traversed_;
   double accumulatedCost_ = 0.0;
   bool done_ = false;
@@ -117,11 +124,15 @@ class SensorAgent {
   std::optional<Rejection> decodePlan(const PlanFrame& frame, PlanPacket& out) const;
   /// Step 2 of the loop for plan.step: applies the acknowledged abstraction to the mirror, senses,
   /// selects and encodes. Preconditions: decodePlan accepted `plan`, plan.step < horizon(), and
-  /// plan.step is later than every step answered so far (respond is called once per step).
+  /// plan.step == nextExchange() (respond is called once per exchange).
   AbstractionPacket respond(const PlanPacket& plan);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
   int lastTheta() const { return lastTheta_; }
+  int lastInterval() const { return lastInterval_; }
+  /// The step of the next plan to answer: the one after the last answered, or in ASW the step
+  /// the last abstraction named.
+  std::uint32_t nextExchange() const { return nextExchange_; }
   const std::vector<double>& lastCosts() const { return lastCosts_; }
   const std::vector<Cell>& positions() const { return positions_; }  // p^S_0 .. p^S_{T^S-1}
   MapEstimator& mirror() { return mirror_; }
@@ -150,24 +161,10 @@ class SensorAgent {
   std::map<std::uint32_t, std::vector<Cell>> answeredPaths_;  // plan paths, for delta decoding
   double lastEncoderMs_ = 0.0;
   int lastTheta_ = -1;
+  int lastInterval_ = 1;
+  std::optional<std::uint32_t> lastExchange_;  // the step of the last plan answered
+  std::uint32_t nextExchange_ = 0;
   std::vector<double> lastCosts_;
 };
-
-/// Decodes a packet's payload for a known template count/bit layout, at the Sensor position
-/// `sensorPosition`: returns theta and the codes, or a rejection (index out of range, length not
-/// ceil(n/8) for that template here).
-struct DecodedAbstraction {
-  int theta = -1;
-  std::vector<AbstractionRow> rows;
-  std::vector<std::uint32_t> codes;
-  long long bits = 0;
-};
-std::optional<Rejection> decodeAbstraction(const AbstractionPacket& packet, const Cell& sensorPosition, const GridShape& grid,
-                                           const Codebook& codebook, Framework framework, const BitParams& bits,
-                                           DecodedAbstraction& out);
-
-/// Encodes theta and codes into a packet payload (the inverse of decodeAbstraction).
-std::vector<std::uint8_t> encodePayload(int theta, const std::vector<std::uint32_t>& codes, Framework framework,
-                                        const BitParams& bits);
 
 }  // namespace mapcomm

@@ -21,7 +21,9 @@ struct SensedMap {
 
 struct EncoderChoice {
   int theta = -1;
-  std::vector<double> costs;  // J(theta) for every template, in codebook order
+  std::vector<double> costs;      // J(theta) for every template, in codebook order
+  std::vector<int> sentCells;     // k(theta): compressed cells each template sends at the centre
+  double unsentCost = 0.0;        // the residual term of J with no abstraction at all
 };
 
 /// J(theta) = sum over sensed cells j of (w_j (x_tilde_j - x_hat_j(theta)))^2 + lambda * k(theta),

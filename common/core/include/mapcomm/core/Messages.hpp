@@ -31,6 +31,9 @@ struct PlanPacket {
   std::vector<Cell> path;                  // pi*_{t-1}, from p^A_t to the goal (empty: no path)
   std::optional<std::uint32_t> ackedStep;  // step of the last abstraction applied, if any
   bool finished = false;                   // the Actor needs no more abstractions
+  // ASW only: the Actor's positions at the steps since the previous exchange, before this one
+  // (p^A_{t'+1} .. p^A_{t-1}), so that the Sensor's mirror holds the Actor's readings there.
+  std::vector<Cell> trail;
 };
 
 /// The plan as it travels: its step and its bit-packed body (PlanCoding.hpp).

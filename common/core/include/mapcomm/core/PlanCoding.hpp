@@ -17,8 +17,10 @@ namespace mapcomm {
 /// the Sensor cannot be assumed to hold it (then the path goes in full). The smaller of the full and
 /// the delta coding is chosen. Preconditions (std::invalid_argument): the path starts at the actor
 /// position and is 4-connected, every cell is on `grid`, ackedStep < step.
+/// `withTrail` (ASW) appends plan.trail; each trail cell must be the next one's cell or a 4-neighbour,
+/// the last one the actor position's.
 std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vector<Cell>* reference,
-                                         const GridShape& grid);
+                                         const GridShape& grid, bool withTrail = false);
 
 /// Looks up the path of the plan of a step (null if this side does not hold it).
 using PlanReferenceLookup = std::function<const std::vector<Cell>*(std::uint32_t step)>;
@@ -28,7 +30,8 @@ using PlanReferenceLookup = std::function<const std::vector<Cell>*(std::uint32_t
 /// plan `referenceFor` does not know, edit counts outside the reference, moves off the map, a
 /// spliced path that is not 4-connected.
 std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape& grid,
-                                        const PlanReferenceLookup& referenceFor, PlanPacket& out);
+                                        const PlanReferenceLookup& referenceFor, PlanPacket& out,
+                                        bool withTrail = false);
 
 /// Move codes (2 bits): the step from `from` to the 4-neighbour `to`.
 enum class Move : std::uint8_t { Up = 0, Down = 1, Left = 2, Right = 3 };

@@ -11,10 +11,13 @@
 
 namespace mapcomm {
 
-/// U: no Sensor; AS: abstraction selection; FI: the Sensor sends its window at full resolution.
-enum class Framework { Uninformed, AbstractionSelection, FullInformation };
-Framework parseFramework(const std::string& text);  // "u", "as", "fi" (any case)
-std::string toString(Framework framework);          // "u", "as", "fi"
+/// U: no Sensor; AS: abstraction selection; FI: the Sensor sends its window at full resolution;
+/// ASW: AS that also chooses when to exchange, charging each message its wire cost (docs/asw.md).
+enum class Framework { Uninformed, AbstractionSelection, FullInformation, WireAware };
+Framework parseFramework(const std::string& text);  // "u", "as", "fi", "asw" (any case)
+std::string toString(Framework framework);          // "u", "as", "fi", "asw"
+/// AS and ASW send a template index; FI does not.
+inline bool sendsTemplateIndex(Framework f) { return f == Framework::AbstractionSelection || f == Framework::WireAware; }
 
 /// The Sensor's known boustrophedon ("lawnmower") path: lanes of `laneLength` cells along
 /// `laneDirection`, joined by `laneSpacing` cells along `shiftDirection`. One cell per step.
@@ -53,6 +56,12 @@ struct ChannelParams {
 struct EncoderParams {
   double sigma = 20.0;          // path-weight width, cells
   double lambdaPerCell = 0.02;  // lambda(theta) = lambdaPerCell * k
+  // ASW only (docs/asw.md):
+  int maxInterval = 8;          // k_max >= 1: most steps from one exchange to the next
+  double messageBits = kDefaultMessageBits;  // H >= 0: wire bits every exchange costs beyond its payload
+  /// Measured per-exchange overhead of the default profile (bench/payload, docs/results/payload):
+  /// the plan and the abstraction datagram of one exchange minus their bit-packed contents.
+  static constexpr double kDefaultMessageBits = 1856.0;
 };
 
 struct BitParams {

@@ -1,0 +1,37 @@
+#pragma once
+// The ASW encoder (docs/asw.md): at an exchange the Sensor chooses the template theta AND the
+// number of steps k until the next exchange, charging every message its real wire cost.
+//
+// With E(theta) = J(theta) - lambda k(theta), the paper's residual term after theta (eq. 11), and
+// Delta = E(nothing sent) - min_theta E(theta), the error one exchange removes now, the Sensor
+// minimises the average cost per step of a cycle of k steps:
+//
+//   C(theta, k) = E(theta) + Delta (k - 1) / 2 + (lambda / n_m) (H + b(theta) + gamma(k)) / k
+//
+//   - E(theta): the mismatch left after this exchange, until the next;
+//   - Delta (k - 1) / 2: the mismatch of the windows the Sensor sees meanwhile and does not send,
+//     growing by about Delta per step and repaired at the next exchange (its mean over the cycle);
+//   - the rate: lambda per cell of eq. 11 is lambda / n_m per bit; a message costs H wire bits
+//     (encoder.message_bits) plus its payload b(theta) = n_a + k(theta) n_m plus the Elias-gamma
+//     code of k, once per cycle of k steps.
+// Far from the Actor's path (Delta ~ 0) the exchanges thin out to every k_max steps; where the
+// window matters (Delta large) they happen every step, as in AS. With H = 0 and k_max = 1 this is
+// exactly AS's choice.
+#include "mapcomm/core/Encoder.hpp"
+#include "mapcomm/core/Scenario.hpp"
+
+namespace mapcomm {
+
+struct WireAwareChoice {
+  int theta = -1;
+  int interval = 1;   // k: steps until the next exchange
+  double cost = 0.0;  // C(theta, k)
+};
+
+/// Picks (theta, k), k in 1..maxInterval, from the AS costs of this exchange. Ties go to the lower
+/// template index, then the shorter interval. Preconditions: `as` came from selectAbstraction with
+/// lambda = encoder.lambdaPerCell; maxInterval >= 1.
+WireAwareChoice selectWireAware(const EncoderChoice& as, const EncoderParams& encoder, const BitParams& bits,
+                                int maxInterval);
+
+}  // namespace mapcomm
