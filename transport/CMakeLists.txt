@@ -6,6 +6,8 @@ add_library(mapcomm_transport
   src/DdsSession.cpp
   src/Handshake.cpp
   src/Hello.cpp
+  src/RtpsStatisticsFilter.cpp
+  src/StatisticsStrippingTransport.cpp
   src/WireCodec.cpp
 )
 target_include_directories(mapcomm_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,65 @@
+#pragma once
+// A Fast DDS transport that sends every RTPS message of the transport it wraps without the
+// 60-byte statistics submessage 0x80 that Debian's Fast DDS 2.9 appends to each message (see
+// RtpsStatisticsFilter.hpp). Built on the public ChainingTransport API of Fast DDS 2.9: the
+// wrapped transport (UDPv4 in mapcomm) does everything else (sockets, locators, whitelist,
+// initial-peer ports); only the bytes of each outgoing buffer change. Received messages are
+// passed up unchanged.
+//
+// Use: take the participant QoS from the XML profile, then call
+// stripStatisticsOnUserTransports(qos) before create_participant(domain, qos).
+#include <cstddef>
+#include <memory>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
+
+namespace mapcomm::transport {
+
+/// Descriptor of a StatisticsStrippingTransport around `low_level_descriptor`. It copies the
+/// wrapped descriptor's maxMessageSize and maxInitialPeersRange (ChainingTransportDescriptor).
+struct StatisticsStrippingTransportDescriptor : public eprosima::fastdds::rtps::ChainingTransportDescriptor {
+  explicit StatisticsStrippingTransportDescriptor(
+      std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lowLevel);
+
+  eprosima::fastdds::rtps::TransportInterface* create_transport() const override;
+};
+
+/// The transport: send() strips the statistics submessages, receive() forwards unchanged.
+/// A buffer that is not a well-formed RTPS message from Fast DDS, or has no 0x80 submessage, is
+/// sent as it is (the same buffer, no copy).
+class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTransport {
+ public:
+  explicit StatisticsStrippingTransport(const StatisticsStrippingTransportDescriptor& descriptor);
+
+  eprosima::fastdds::rtps::TransportDescriptorInterface* get_configuration() override { return &descriptor_; }
+
+  bool send(eprosima::fastrtps::rtps::SenderResource* lowSenderResource,
+            const eprosima::fastrtps::rtps::octet* sendBuffer, uint32_t sendBufferSize,
+            eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsBegin,
+            eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
+            const std::chrono::steady_clock::time_point& timeout) override;
+
+  void receive(eprosima::fastdds::rtps::TransportReceiverInterface* nextReceiver,
+               const eprosima::fastrtps::rtps::octet* receiveBuffer, uint32_t receiveBufferSize,
+               const eprosima::fastrtps::rtps::Locator_t& localLocator,
+               const eprosima::fastrtps::rtps::Locator_t& remoteLocator) override;
+
+ private:
+  StatisticsStrippingTransportDescriptor descriptor_;
+};
+
+/// Replaces each UDPv4 descriptor in qos.transport().user_transports by a
+/// StatisticsStrippingTransportDescriptor wrapping it (the XML profile's descriptor object itself
+/// is not modified; it may be shared with other participants). Other user transports (SHM, which
+/// already drops the submessage itself, TCP, UDPv6) and descriptors already wrapped are left as
+/// they are, so calling it twice changes nothing more. Returns the number of descriptors wrapped.
+///
+/// The builtin transports (qos.transport().use_builtin_transports == true) are created inside
+/// the participant and cannot be wrapped: their messages keep the submessage. Every mapcomm
+/// profile sets useBuiltinTransports to false; a profile that does not should declare its UDPv4
+/// transport explicitly (with SHM if wanted) to get the stripping.
+std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+}  // namespace mapcomm::transport

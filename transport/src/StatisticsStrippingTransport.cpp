@@ -1,0 +1,69 @@
+#include "mapcomm/transport/StatisticsStrippingTransport.hpp"
+
+#include <vector>
+
+#include <fastdds/rtps/network/SenderResource.h>
+#include <fastdds/rtps/transport/TransportReceiverInterface.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include "mapcomm/transport/RtpsStatisticsFilter.hpp"
+
+namespace mapcomm::transport {
+
+namespace frtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::rtps::octet;
+
+StatisticsStrippingTransportDescriptor::StatisticsStrippingTransportDescriptor(
+    std::shared_ptr<frtps::TransportDescriptorInterface> lowLevel)
+    : frtps::ChainingTransportDescriptor(std::move(lowLevel)) {}
+
+frtps::TransportInterface* StatisticsStrippingTransportDescriptor::create_transport() const {
+  return new StatisticsStrippingTransport(*this);
+}
+
+StatisticsStrippingTransport::StatisticsStrippingTransport(const StatisticsStrippingTransportDescriptor& descriptor)
+    : frtps::ChainingTransport(descriptor), descriptor_(descriptor) {}
+
+bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource* lowSenderResource,
+                                        const octet* sendBuffer, uint32_t sendBufferSize,
+                                        eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsBegin,
+                                        eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
+                                        const std::chrono::steady_clock::time_point& timeout) {
+  const RtpsScan scan = scanRtpsMessage(sendBuffer, sendBufferSize);
+  if (scan.wellFormed && scan.statistics > 0) {
+    // The buffer belongs to the caller (and is const): strip a copy. send() runs on several
+    // threads at once (writers, the event thread), hence one buffer per thread.
+    thread_local std::vector<octet> stripped;
+    stripped.assign(sendBuffer, sendBuffer + sendBufferSize);
+    const std::size_t length = stripStatisticsSubmessages(stripped.data(), stripped.size());
+    // The UDP transport below fills a statistics submessage it believes to be the last 60 bytes
+    // (it only checks one byte); if the stripped message happens to look like that, it would
+    // overwrite real bytes. Rare (byte length-60 must be 0x80): send the original then.
+    if (!lowLevelTransportWouldOverwrite(stripped.data(), length)) {
+      return lowSenderResource->send(stripped.data(), static_cast<uint32_t>(length), destinationLocatorsBegin,
+                                     destinationLocatorsEnd, timeout);
+    }
+  }
+  return lowSenderResource->send(sendBuffer, sendBufferSize, destinationLocatorsBegin, destinationLocatorsEnd,
+                                 timeout);
+}
+
+void StatisticsStrippingTransport::receive(frtps::TransportReceiverInterface* nextReceiver,
+                                           const octet* receiveBuffer, uint32_t receiveBufferSize,
+                                           const eprosima::fastrtps::rtps::Locator_t& localLocator,
+                                           const eprosima::fastrtps::rtps::Locator_t& remoteLocator) {
+  nextReceiver->OnDataReceived(receiveBuffer, receiveBufferSize, localLocator, remoteLocator);
+}
+
+std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  std::size_t wrapped = 0;
+  for (auto& descriptor : qos.transport().user_transports) {
+    if (std::dynamic_pointer_cast<frtps::UDPv4TransportDescriptor>(descriptor)) {
+      descriptor = std::make_shared<StatisticsStrippingTransportDescriptor>(descriptor);
+      ++wrapped;
+    }
+  }
+  return wrapped;
+}
+
+}  // namespace mapcomm::transport
