@@ -31,6 +31,7 @@ RUN apt-get update -q \
       build-essential cmake pkg-config python3 iproute2 \
       libeigen3-dev libopencv-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools \
+      cyclonedds-dev cyclonedds-tools \
       libgtest-dev libgmock-dev libbenchmark-dev \
       libgdal-dev coinor-libipopt-dev \
  && rm -rf /var/lib/apt/lists/*

@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# System test: a second DDS implementation reads what mapcomm puts on the wire (issue 9, part 4).
+# A Cyclone DDS C reader (mapcomm-cyclone-reader) subscribes to the abstraction topic, then
+# mapcomm-run runs the Sensor and the Actor (Fast DDS) on the tiny scenario. Every abstraction the
+# Actor applied must have been received and decoded by the Cyclone reader, with the payload
+# length the Actor recorded.
+#   usage: cyclone_reads_abstractions.sh BUILD_DIR
+# Exit 0 pass, 1 fail, 77 skipped (the reader is not built: no Cyclone DDS).
+# Network: loopback only (Fast DDS: the loopback profile; Cyclone: cyclone-loopback.xml, no
+# multicast). Every command is bounded by `timeout`.
+HERE=$(cd "$(dirname "$0")" && pwd)
+source "$HERE/../integration/common.sh"
+READER=$TBIN/mapcomm-cyclone-reader
+[ -x "$READER" ] || { echo "SKIP: $READER is not built (no Cyclone DDS)"; exit 77; }
+# A domain of one's own (MAPCOMM_INTEROP_DOMAIN overrides the pid-derived one of common.sh).
+DOMAIN=${MAPCOMM_INTEROP_DOMAIN:-$DOMAIN}
+export MAPCOMM_DDS_DOMAIN=$DOMAIN
+export CYCLONEDDS_URI="file://$HERE/cyclone-loopback.xml"
+
+# With --wait-for-readers (when mapcomm-run has it) the Sensor writes its first abstraction only
+# once its writer has matched the Actor's reader and this one; without it, the reader is started
+# first and has a head start for discovery, which usually, not always, suffices.
+WAIT_ARGS=()
+if timeout 20 "$BIN/mapcomm-run" --help 2>&1 | grep -q -- '--wait-for-readers'; then
+  WAIT_ARGS=(--wait-for-readers 2)
+fi
+
+timeout 200 "$READER" --domain "$DOMAIN" --timeout 180 > "$WORK/cyclone.csv" 2> "$WORK/cyclone.log" &
+READER_PID=$!
+stop_reader() { kill "$READER_PID" 2> /dev/null || true; wait "$READER_PID" 2> /dev/null || true; }
+trap 'stop_reader; [ -n "${KEEP:-}" ] || rm -rf "$WORK"' EXIT
+for _ in $(seq 100); do
+  grep -q "cyclone-reader: ready" "$WORK/cyclone.log" && break
+  kill -0 "$READER_PID" 2> /dev/null || { cat "$WORK/cyclone.log" >&2; fail "the Cyclone reader stopped before it was ready"; }
+  sleep 0.1
+done
+grep -q "cyclone-reader: ready" "$WORK/cyclone.log" || fail "the Cyclone reader is not ready after 10 s"
+[ ${#WAIT_ARGS[@]} -gt 0 ] || sleep 2  # the head start
+
+timeout 240 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed 1 --out "$WORK/run" --domain "$DOMAIN" \
+  "${WAIT_ARGS[@]}" > "$WORK/run.log" 2>&1 || { cat "$WORK/run.log" >&2; fail "mapcomm-run failed"; }
+MESSAGES=$(json "$WORK/run/summary.json" messages)
+[ "$MESSAGES" -gt 0 ] || fail "the Actor applied no abstraction"
+
+# The last samples may still be on their way: wait (bounded) until the reader has them all.
+for _ in $(seq 100); do
+  [ "$(wc -l < "$WORK/cyclone.csv")" -ge "$MESSAGES" ] && break
+  sleep 0.1
+done
+stop_reader
+
+# Each abstraction the Actor applied (steps.csv: a row with informed = 1 where that column
+# exists, else a row with k > 0) must be in the reader's output with the same step, and with
+# the payload length the Actor recorded: packed_bytes where that column exists, and in any case
+# payload_bytes (the CDR size) = 16 + the payload length, the fixed part of Abstraction's CDR in
+# every version of idl/mapcomm.idl. Without --wait-for-readers the Sensor may write before its
+# writer has matched this reader (a volatile writer does not resend to late readers): then the
+# first applied abstractions may be missing, but from the first one received on, none may be.
+python3 - "$WORK/run/steps.csv" "$WORK/cyclone.csv" "$MESSAGES" "${#WAIT_ARGS[@]}" <<'PY' || { sed -n '1,5p' "$WORK/cyclone.log" >&2; exit 1; }
+import csv, sys
+steps_file, cyclone_file, messages, waited = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4] != "0"
+with open(steps_file) as f:
+    rows = list(csv.DictReader(f))
+if not rows:
+    sys.exit("FAIL: steps.csv has no rows")
+informed_key = "informed" if "informed" in rows[0] else None
+applied = [r for r in rows if (r[informed_key] == "1" if informed_key else int(r["k"]) > 0)]
+if len(applied) != messages:
+    sys.exit(f"FAIL: steps.csv has {len(applied)} rows with an applied abstraction, the summary says {messages}")
+received = {}
+for line in open(cyclone_file):
+    step, length, hexdata = line.strip().split(",")
+    if len(hexdata) != 2 * int(length):
+        sys.exit(f"FAIL: the reader printed a payload of {len(hexdata) // 2} bytes for length {length}: {line!r}")
+    received.setdefault(int(step), set()).add(int(length))
+problems = []
+first = next((i for i, r in enumerate(applied) if int(r["step"]) in received), None)
+if first is None:
+    sys.exit(f"FAIL: the Cyclone reader received none of the {len(applied)} applied abstractions")
+if not waited and first > 0:
+    print(f"note: the Cyclone reader matched late and missed the first {first} abstractions "
+          "(mapcomm-run has no --wait-for-readers)", file=sys.stderr)
+    applied = applied[first:]
+for r in applied:
+    step = int(r["step"])
+    if step not in received:
+        problems.append(f"step {step}: not received")
+        continue
+    cdr = int(r["payload_bytes"])
+    expected = {int(r["packed_bytes"])} if "packed_bytes" in r else set()
+    if cdr - 16 not in received[step] or (expected and not expected & received[step]):
+        problems.append(f"step {step}: received lengths {sorted(received[step])}, steps.csv payload_bytes {cdr}"
+                        + (f", packed_bytes {r['packed_bytes']}" if "packed_bytes" in r else ""))
+if problems:
+    print(f"FAIL: {len(problems)} of {len(applied)} applied abstractions not read correctly by Cyclone DDS"
+          + ("" if waited else " (mapcomm-run has no --wait-for-readers: a late match loses the first samples)"),
+          file=sys.stderr)
+    for p in problems[:10]:
+        print("  " + p, file=sys.stderr)
+    sys.exit(1)
+print(f"Cyclone DDS read all {len(applied)} applied abstractions (from the first it received) with the Actor's payload lengths"
+      f" ({sum(len(v) for v in received.values())} distinct samples received)")
+PY
