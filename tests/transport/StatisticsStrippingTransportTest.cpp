@@ -20,6 +20,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -257,6 +258,25 @@ TEST(StripStatisticsOnUserTransports, WrapsEachUdpv4DescriptorOnceAndNothingElse
   // Idempotent: a wrapped descriptor is not a UDPv4 descriptor.
   EXPECT_EQ(stripStatisticsOnUserTransports(qos), 0u);
   EXPECT_EQ(qos.transport().user_transports[0], wrapped);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(DropStatisticsPhysicalDataProperties, RemovesExactlyThePhysicalDataProperties) {
+  fdds::DomainParticipantQos qos;  // Debian's build (FASTDDS_STATISTICS) adds the three, empty
+  qos.properties().properties().emplace_back("fastdds.physical_data.host", "somehost");
+  qos.properties().properties().emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  const std::size_t before = qos.properties().properties().size();
+  const std::size_t removed = dropStatisticsPhysicalDataProperties(qos);
+  EXPECT_GE(removed, 1u);
+  EXPECT_EQ(qos.properties().properties().size(), before - removed);
+  for (const auto& property : qos.properties().properties()) {
+    EXPECT_NE(property.name().rfind("fastdds.physical_data.", 0), 0u) << property.name();
+  }
+  ASSERT_NE(eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(qos.properties(), "dds.sec.auth.plugin"), nullptr);
+  EXPECT_EQ(dropStatisticsPhysicalDataProperties(qos), 0u);
 }
 
 }  // namespace

@@ -232,8 +232,9 @@ struct DdsSession::Impl {
       qos.wire_protocol().builtin.initialPeersList.push_back(locator);
     }
     // Every UDPv4 transport of the profile sends without Fast DDS's 60-byte statistics
-    // submessage (StatisticsStrippingTransport.hpp): a third of an AS abstraction datagram.
-    stripStatisticsOnUserTransports(qos);
+    // submessage (a third of an AS abstraction datagram), and participant announcements without
+    // the statistics module's physical-data properties (StatisticsStrippingTransport.hpp).
+    stripStatistics(qos);
     participant = fdds::DomainParticipantFactory::get_instance()->create_participant(domain, qos);
     if (participant == nullptr) {
       throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(domain) +

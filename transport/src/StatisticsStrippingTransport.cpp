@@ -1,5 +1,6 @@
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include <fastdds/rtps/network/SenderResource.h>
@@ -64,6 +65,22 @@ std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainPartic
     }
   }
   return wrapped;
+}
+
+std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  auto& properties = qos.properties().properties();
+  const auto isPhysicalData = [](const eprosima::fastrtps::rtps::Property& property) {
+    return property.name().rfind("fastdds.physical_data.", 0) == 0;
+  };
+  const auto kept = std::remove_if(properties.begin(), properties.end(), isPhysicalData);
+  const auto removed = static_cast<std::size_t>(std::distance(kept, properties.end()));
+  properties.erase(kept, properties.end());
+  return removed;
+}
+
+void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  stripStatisticsOnUserTransports(qos);
+  dropStatisticsPhysicalDataProperties(qos);
 }
 
 }  // namespace mapcomm::transport

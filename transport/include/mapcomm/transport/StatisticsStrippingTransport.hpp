@@ -6,8 +6,8 @@
 // initial-peer ports); only the bytes of each outgoing buffer change. Received messages are
 // passed up unchanged.
 //
-// Use: take the participant QoS from the XML profile, then call
-// stripStatisticsOnUserTransports(qos) before create_participant(domain, qos).
+// Use: take the participant QoS from the XML profile, then call stripStatistics(qos) before
+// create_participant(domain, qos).
 #include <cstddef>
 #include <memory>
 
@@ -61,5 +61,16 @@ class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTra
 /// profile sets useBuiltinTransports to false; a profile that does not should declare its UDPv4
 /// transport explicitly (with SHM if wanted) to get the stripping.
 std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// Removes the properties fastdds.physical_data.host, .user and .process from qos.properties().
+/// Debian's build (FASTDDS_STATISTICS) puts them into every DomainParticipantQos with empty
+/// values, fills them in (DomainParticipantImpl's constructor) and sends them in every
+/// participant announcement (PDP::set_external_participant_properties_): about 150 bytes of
+/// every SPDP DATA(p) (424 -> 272 bytes on the wire), for the statistics DataWriters only, which
+/// mapcomm does not enable. Returns the number of properties removed.
+std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// Both of the above: the one call for a participant QoS taken from an XML profile.
+void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace mapcomm::transport
