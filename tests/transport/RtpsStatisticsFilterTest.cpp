@@ -220,4 +220,19 @@ TEST(RtpsStatisticsFilter, DetectsWhenTheLowLevelTransportWouldOverwriteTheMessa
   EXPECT_FALSE(lowLevelTransportWouldOverwrite(shortOne.data(), shortOne.size()));
 }
 
+TEST(RtpsStatisticsFilter, RecognisesParticipantAnnouncements) {
+  std::size_t announcements = 0;
+  for (const Captured& m : capturedMessages()) {
+    const bool spdp = m.what.find("DATA(p") != std::string::npos;  // DATA(p) and DATA(p[UD])
+    EXPECT_EQ(isParticipantAnnouncement(m.bytes.data(), m.bytes.size()), spdp) << m.what;
+    announcements += spdp ? 1 : 0;
+  }
+  EXPECT_GE(announcements, 2u);
+  // A truncated announcement is no announcement.
+  const Bytes first = capturedMessages().front().bytes;
+  ASSERT_TRUE(isParticipantAnnouncement(first.data(), first.size()));
+  EXPECT_FALSE(isParticipantAnnouncement(first.data(), first.size() - 1));
+}
+
 }  // namespace
+

@@ -279,4 +279,20 @@ TEST(DropStatisticsPhysicalDataProperties, RemovesExactlyThePhysicalDataProperti
   EXPECT_EQ(dropStatisticsPhysicalDataProperties(qos), 0u);
 }
 
+TEST(SkipFirstAnnouncement, OnlyWithInitialAnnouncementsToTakeItsPlace) {
+  fdds::DomainParticipantQos qos;
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports = {loopbackUdp()};
+  auto& initial = qos.wire_protocol().builtin.discovery_config.initial_announcements;
+  initial.count = 0;
+  EXPECT_FALSE(skipFirstAnnouncement(qos));  // nothing would announce until the lease announcement
+  initial.count = 1;
+  initial.period = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  EXPECT_TRUE(skipFirstAnnouncement(qos));
+  auto wrapped = std::dynamic_pointer_cast<StatisticsStrippingTransportDescriptor>(qos.transport().user_transports[0]);
+  ASSERT_NE(wrapped, nullptr);
+  EXPECT_TRUE(wrapped->skipFirstAnnouncement);
+}
+
 }  // namespace
+

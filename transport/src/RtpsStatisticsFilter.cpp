@@ -94,4 +94,19 @@ bool lowLevelTransportWouldOverwrite(const std::uint8_t* buffer, std::size_t len
          buffer[length - kStatisticsSubmessageSize] == kStatisticsSubmessageId;
 }
 
+bool isParticipantAnnouncement(const std::uint8_t* buffer, std::size_t length) {
+  constexpr std::uint8_t kData = 0x15;
+  // DATA body: extraFlags (2), octetsToInlineQos (2), readerEntityId (4), writerEntityId (4), ...
+  constexpr std::size_t kWriterIdOffset = kSubmessageHeaderSize + 8;
+  constexpr std::uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
+  bool found = false;
+  const bool ok = walk(buffer, length, [&](std::uint8_t id, Span span) {
+    if (id == kData && span.end - span.begin >= kWriterIdOffset + 4 &&
+        std::memcmp(buffer + span.begin + kWriterIdOffset, kSpdpWriter, 4) == 0) {
+      found = true;
+    }
+  });
+  return ok && found;
+}
+
 }  // namespace mapcomm::transport

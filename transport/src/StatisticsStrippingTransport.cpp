@@ -30,6 +30,10 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
                                         eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsBegin,
                                         eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
                                         const std::chrono::steady_clock::time_point& timeout) {
+  if (descriptor_.skipFirstAnnouncement && !announced_.load() && isParticipantAnnouncement(sendBuffer, sendBufferSize) &&
+      !announced_.exchange(true)) {
+    return true;  // not sent: see skipFirstAnnouncement() in the header
+  }
   const RtpsScan scan = scanRtpsMessage(sendBuffer, sendBufferSize);
   if (scan.wellFormed && scan.statistics > 0) {
     // The buffer belongs to the caller (and is const): strip a copy. send() runs on several
@@ -78,9 +82,26 @@ std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainP
   return removed;
 }
 
+bool skipFirstAnnouncement(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  const auto& initial = qos.wire_protocol().builtin.discovery_config.initial_announcements;
+  if (initial.count < 1 || !(initial.period > eprosima::fastrtps::c_TimeZero)) {
+    return false;  // no later announcement would take the first one's place
+  }
+  stripStatisticsOnUserTransports(qos);
+  bool any = false;
+  for (auto& descriptor : qos.transport().user_transports) {
+    if (auto wrapped = std::dynamic_pointer_cast<StatisticsStrippingTransportDescriptor>(descriptor)) {
+      wrapped->skipFirstAnnouncement = true;
+      any = true;
+    }
+  }
+  return any;
+}
+
 void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos) {
   stripStatisticsOnUserTransports(qos);
   dropStatisticsPhysicalDataProperties(qos);
+  skipFirstAnnouncement(qos);
 }
 
 }  // namespace mapcomm::transport

@@ -57,4 +57,9 @@ std::size_t stripStatisticsSubmessages(std::uint8_t* buffer, std::size_t length)
 /// which this is true must not be handed to that transport (send the original instead).
 bool lowLevelTransportWouldOverwrite(const std::uint8_t* buffer, std::size_t length);
 
+/// True if `buffer` is a well-formed RTPS message from Fast DDS (scanRtpsMessage) that carries a
+/// DATA submessage (id 0x15) of the SPDP participant writer (writerEntityId 0x000100c2, RTPS
+/// 2.x 9.3.1.3): a participant announcement, DATA(p) or its dispose DATA(p[UD]).
+bool isParticipantAnnouncement(const std::uint8_t* buffer, std::size_t length);
+
 }  // namespace mapcomm::transport

@@ -8,6 +8,7 @@
 //
 // Use: take the participant QoS from the XML profile, then call stripStatistics(qos) before
 // create_participant(domain, qos).
+#include <atomic>
 #include <cstddef>
 #include <memory>
 
@@ -24,6 +25,9 @@ struct StatisticsStrippingTransportDescriptor : public eprosima::fastdds::rtps::
       std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lowLevel);
 
   eprosima::fastdds::rtps::TransportInterface* create_transport() const override;
+
+  /// Do not send the participant's first announcement (see skipFirstAnnouncement below).
+  bool skipFirstAnnouncement = false;
 };
 
 /// The transport: send() strips the statistics submessages, receive() forwards unchanged.
@@ -48,6 +52,7 @@ class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTra
 
  private:
   StatisticsStrippingTransportDescriptor descriptor_;
+  std::atomic<bool> announced_{false};  // the first participant announcement has been seen
 };
 
 /// Replaces each UDPv4 descriptor in qos.transport().user_transports by a
@@ -70,7 +75,24 @@ std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainPartic
 /// mapcomm does not enable. Returns the number of properties removed.
 std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
-/// Both of the above: the one call for a participant QoS taken from an XML profile.
+/// Makes the wrapped transports of `qos` (stripStatisticsOnUserTransports first) drop the first
+/// participant announcement (SPDP DATA(p)) the participant sends, if the QoS has initial
+/// announcements (count >= 1, period > 0), which then take its place `period` later. Returns
+/// whether it did.
+///
+/// Why: Fast DDS 2.9 sends that first announcement before it listens (RTPSParticipantImpl::enable
+/// calls BuiltinProtocols::enable, which announces, before it registers the message receivers),
+/// and a peer answers a new participant at once and only once (PDPSimple::assignRemoteEndpoints:
+/// unsent_changes_reset). An answer that arrives in that gap is dropped, and the newcomer learns of
+/// that peer only at the peer's next announcement (its initial announcements if it started
+/// shortly before, else its leaseAnnouncement period), while the peer's SEDP keeps sending to
+/// the newcomer that ignores it. Measured on loopback with initial announcements off: 3 of 3
+/// two-process runs stalled for the 5 s announcement period and sent 20 KB of SEDP instead of
+/// 6 KB; a Cyclone DDS reader missed the Sensor in 3 of 6 runs. Without that first announcement,
+/// the first one a peer hears is sent when the participant listens.
+bool skipFirstAnnouncement(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// All of the above: the one call for a participant QoS taken from an XML profile.
 void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace mapcomm::transport
