@@ -8,13 +8,14 @@
     default mapping that Fast DDS uses too), where the Fast DDS participants listen;
   - an automatic participant index, so that Fast DDS (which announces to the same kind of ports)
     finds this reader, and the reader takes a free index;
-  - participant announcements every 100 ms instead of every 30 s (test traffic only). Fast DDS 2.9 sends its first
-    announcement before it listens (BuiltinProtocols::enable announces, then
+  - participant announcements every 100 ms instead of every 30 s (test traffic only), a safety
+    net for a Fast DDS side without mapcomm::transport::skipFirstAnnouncement: Fast DDS 2.9 sends
+    its first announcement before it listens (BuiltinProtocols::enable announces, then
     RTPSParticipantImpl::enable registers the receivers), and Cyclone answers a new participant
-    within a millisecond, once: when that answer falls into the gap, the Fast DDS participant only
-    learns of this reader at Cyclone's next periodic announcement (measured: 3 of 6 runs with
-    the 30 s default lost every sample of the tiny scenario; see cyclone_reads_abstractions.sh).
-  Give it with CYCLONEDDS_URI=file://<this file>.
+    within a millisecond, once; when that answer falls into the gap, the Fast DDS participant only
+    learns of this reader at Cyclone's next periodic announcement. Measured with the tiny
+    scenario and the 30 s default: without the skip 3 of 6 runs lost every sample; with the skip
+    (DdsSession calling stripStatistics) 6 of 6 runs received all 40.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
