@@ -6,6 +6,8 @@ add_library(mapcomm_transport
   src/DdsSession.cpp
   src/Handshake.cpp
   src/Hello.cpp
+  src/RtpsStatisticsFilter.cpp
+  src/StatisticsStrippingTransport.cpp
   src/TopicProfiles.cpp
   src/WireCodec.cpp
 )
@@ -29,6 +31,7 @@ target_compile_definitions(mapcomm_transport PRIVATE
 install(FILES
   ${MAPCOMM_DDS_CONFIG_DIR}/loopback.xml
   ${MAPCOMM_DDS_CONFIG_DIR}/loopback-reliable.xml
+  ${MAPCOMM_DDS_CONFIG_DIR}/loopback-shared.xml
   ${MAPCOMM_DDS_CONFIG_DIR}/two-host.xml
   ${MAPCOMM_DDS_CONFIG_DIR}/shm.xml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mapcomm/dds)

@@ -3,21 +3,28 @@
   mapcomm DDS profile: LOOPBACK ONLY, the lean protocol (the default).
 
   For the Actor and the Sensor on one host, and for every test. No DDS packet leaves the host:
-  - one UDPv4 transport whose interface whitelist is 127.0.0.1 only, and the builtin transports
-    (UDPv4 on every interface + shared memory) switched off, so user data crosses real loopback
-    UDP sockets as it would between hosts;
-  - an explicit metatraffic unicast locator (address and port left to Fast DDS, i.e. the
-    whitelisted interface and the domain's well-known unicast port) and no metatraffic multicast
-    locator: with an explicit unicast list Fast DDS adds no default 239.255.0.1:7400 multicast
-    locator, so SPDP never multicasts;
-  - the initial peer 127.0.0.1 (port left to Fast DDS: the well-known unicast ports of the first
-    participant ids of the domain), which is where participant announcements go instead.
+  one UDPv4 transport whose interface whitelist is 127.0.0.1, the builtin transports (UDPv4 on
+  every interface + shared memory) off, an explicit metatraffic unicast locator and no metatraffic
+  multicast locator (so SPDP never multicasts), the initial peer 127.0.0.1.
+
   Topics (config/dds/README.md): the data topics are BEST_EFFORT, since the programs acknowledge
   and resend themselves (docs/protocol.md); the hello topic is RELIABLE and TRANSIENT_LOCAL.
-  loopback-reliable.xml keeps the RELIABLE data topics of earlier versions.
-  DdsSession creates its participant from the participant profile "mapcomm_participant" (every
-  mapcomm profile file defines one; one profile file per process). Select another file with
-  MAPCOMM_DDS_PROFILE or the program's profile option.
+  loopback-reliable.xml keeps the RELIABLE data topics and the discovery of earlier versions.
+
+  Discovery, with the fewest bytes (measured in docs/results/payload/README.md, "Discovery"):
+  DdsSession also strips the statistics submessage from every datagram, the statistics
+  properties from every participant announcement, and the first announcement (which Fast DDS 2.9
+  sends before it listens; transport/StatisticsStrippingTransport.hpp).
+  1. maxInitialPeersRange 2: announcements go to the ports of participant ids 0 and 1 (the pair)
+     only. A participant with any higher id (a monitor, a recorder) announces itself to them and
+     is answered at once, so it is found within about 100 ms. Two participants that BOTH have ids
+     of 2 or more never meet, though: several pairs on one domain need loopback-shared.xml
+     (range 8). mapcomm-run gives every run a DDS domain of its own.
+  2. initialAnnouncements: one, 100 ms after start (the skipped first one's replacement).
+  3. leaseAnnouncement 10 s, leaseDuration 30 s: periodic announcements only keep the lease; the
+     programs notice a silent peer themselves (step and peer timeouts).
+  4. No writer liveliness protocol: the endpoints use AUTOMATIC liveliness with an infinite lease.
+  DdsSession creates its participant from the participant profile "mapcomm_participant".
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -25,6 +32,7 @@
       <transport_descriptor>
         <transport_id>mapcomm_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <maxInitialPeersRange>2</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
@@ -39,6 +47,21 @@
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>30</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>10</sec>
+            </leaseAnnouncement>
+            <initialAnnouncements>
+              <count>1</count>
+              <period>
+                <nanosec>100000000</nanosec>
+              </period>
+            </initialAnnouncements>
+          </discovery_config>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
           <metatrafficUnicastLocatorList>
             <locator>
               <udpv4/>

@@ -2,6 +2,8 @@
 # the third another seed. Each Actor pairs with exactly one Sensor (the handshake's nonces), no
 # sample crosses pairs, and every result equals its solo in-process run.
 source "$(dirname "$0")/common.sh"
+# Several pairs on one domain need the profile that announces to more participant ids.
+export MAPCOMM_DDS_PROFILE=$(cd "$(dirname "$0")/../.." && pwd)/config/dds/loopback-shared.xml
 SEEDS=(2 2 9)
 pids=()
 for i in 0 1 2; do

@@ -4,6 +4,8 @@
 // Each test picks its domain from the process id (ctest runs every test in its own process), so
 // parallel test runs rarely share a domain. Every wait is bounded.
 #include <gtest/gtest.h>
+
+#include "TestDomain.hpp"
 #include <unistd.h>
 
 #include <chrono>
@@ -31,7 +33,7 @@ const GridShape kGrid{64, 80};
 constexpr auto kMatchTimeout = 10s;  // discovery over loopback takes well under a second
 constexpr auto kReceiveTimeout = 5s;
 
-int testDomain() { return static_cast<int>(getpid() % (kMaxDomain + 1)); }
+int testDomain() { return mapcomm::testing::claimTestDomain(); }
 
 DdsConfig loopbackConfig() {
   DdsConfig config;
@@ -178,6 +180,8 @@ TEST_F(DdsSessionTest, SamplesOfAnotherSessionOrParticipantAreDroppedAndCounted)
   const ReceiveStatus status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.step, 3u);
+  // Samples of different writers may arrive in any order: drain, then count.
+  EXPECT_EQ(actor.receiveAbstraction(got, within(500ms)).code, ReceiveCode::Timeout);
   EXPECT_EQ(actor.foreignSamples(), 2);
 }
 

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,6 +29,25 @@ namespace fs = std::filesystem;
 using namespace std::chrono;
 
 namespace {
+
+// A DDS domain no other mapcomm-run (or system test) on this host uses: the first of 1..219,
+// starting from one derived from the process id, whose lock file this process can lock. The lock
+// is held until the process exits (the bench claims 220..232 the same way). Two runs on one
+// domain would otherwise need a profile that announces to more participant ids
+// (config/dds/loopback-shared.xml).
+int claimFreeDomain() {
+  constexpr int kFirst = 1, kCount = 219;
+  const int start = static_cast<int>(getpid() % kCount);
+  for (int i = 0; i < kCount; ++i) {
+    const int domain = kFirst + (start + i) % kCount;
+    const std::string lock = "/tmp/mapcomm-domain-" + std::to_string(domain) + ".lock";
+    const int fd = open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the lock lives with us
+    close(fd);
+  }
+  throw std::runtime_error("no free DDS domain in 1..219 (every /tmp/mapcomm-domain-N.lock is held); give --domain");
+}
 
 struct Child {
   std::string name;
@@ -104,7 +124,7 @@ int main(int argc, char** argv) {
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
     fs::create_directories(outDir);
-    if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(20 + getpid() % 200);
+    if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(claimFreeDomain());
     std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", std::to_string(seed),
                                     "--out", outDir, "--log-level", logLevel};
     if (!domain.empty()) common.insert(common.end(), {"--domain", domain});

@@ -13,6 +13,7 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "DdsSessionImpl.hpp"
+#include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 #include "mapcommPubSubTypes.h"
@@ -235,6 +236,8 @@ void DdsSession::Impl::createParticipant(const DdsConfig& config) {
       throw std::invalid_argument("DDS initial peer '" + peer + "' is not an IPv4 address");
     qos.wire_protocol().builtin.initialPeersList.push_back(locator);
   }
+  // No 60-byte statistics submessage in any datagram, smaller announcements (see the header).
+  stripStatistics(qos);
   participant = fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos);
   if (participant == nullptr)
     throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(config.domain) +
@@ -446,8 +449,11 @@ bool DdsSession::waitForMatch(const ParticipantKey& partner, const Wait& wait) {
 }
 
 bool DdsSession::waitForReaders(int count, const Wait& wait) {
-  return impl_->waitForWriters(
-      wait, [count](const std::set<GUID_t>& readers) { return static_cast<int>(readers.size()) >= count; });
+  // The data writers only: a monitor reads the data topics, not necessarily the hello topic.
+  const std::set<GUID_t>* hello = &impl_->remoteReaders[topicIndex(Topic::Hello)];
+  return impl_->waitForWriters(wait, [count, hello](const std::set<GUID_t>& readers) {
+    return &readers == hello || static_cast<int>(readers.size()) >= count;
+  });
 }
 
 bool DdsSession::flush(std::chrono::milliseconds timeout) {

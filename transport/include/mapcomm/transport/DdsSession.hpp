@@ -105,8 +105,9 @@ class DdsSession {
 
   /// Waits until every writer of the role has matched a reader of the participant `partner`.
   bool waitForMatch(const ParticipantKey& partner, const Wait& wait);
-  /// Waits until every writer of the role has matched at least `count` readers of other
-  /// participants (a monitor or recorder that must see every sample: --wait-for-readers).
+  /// Waits until every data writer of the role (not the hello writer) has matched at least `count`
+  /// readers of other participants (a monitor or recorder that must see every sample:
+  /// --wait-for-readers).
   bool waitForReaders(int count, const Wait& wait);
   /// Waits until every matched reader has acknowledged every reliable sample written so far
   /// (best-effort writers have nothing to wait for). False on timeout.

@@ -1,0 +1,98 @@
+#pragma once
+// A Fast DDS transport that sends every RTPS message of the transport it wraps without the
+// 60-byte statistics submessage 0x80 that Debian's Fast DDS 2.9 appends to each message (see
+// RtpsStatisticsFilter.hpp). Built on the public ChainingTransport API of Fast DDS 2.9: the
+// wrapped transport (UDPv4 in mapcomm) does everything else (sockets, locators, whitelist,
+// initial-peer ports); only the bytes of each outgoing buffer change. Received messages are
+// passed up unchanged.
+//
+// Use: take the participant QoS from the XML profile, then call stripStatistics(qos) before
+// create_participant(domain, qos).
+#include <atomic>
+#include <cstddef>
+#include <memory>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
+
+namespace mapcomm::transport {
+
+/// Descriptor of a StatisticsStrippingTransport around `low_level_descriptor`. It copies the
+/// wrapped descriptor's maxMessageSize and maxInitialPeersRange (ChainingTransportDescriptor).
+struct StatisticsStrippingTransportDescriptor : public eprosima::fastdds::rtps::ChainingTransportDescriptor {
+  explicit StatisticsStrippingTransportDescriptor(
+      std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lowLevel);
+
+  eprosima::fastdds::rtps::TransportInterface* create_transport() const override;
+
+  /// Do not send the participant's first announcement (see skipFirstAnnouncement below).
+  bool skipFirstAnnouncement = false;
+};
+
+/// The transport: send() strips the statistics submessages, receive() forwards unchanged.
+/// A buffer that is not a well-formed RTPS message from Fast DDS, or has no 0x80 submessage, is
+/// sent as it is (the same buffer, no copy).
+class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTransport {
+ public:
+  explicit StatisticsStrippingTransport(const StatisticsStrippingTransportDescriptor& descriptor);
+
+  eprosima::fastdds::rtps::TransportDescriptorInterface* get_configuration() override { return &descriptor_; }
+
+  bool send(eprosima::fastrtps::rtps::SenderResource* lowSenderResource,
+            const eprosima::fastrtps::rtps::octet* sendBuffer, uint32_t sendBufferSize,
+            eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsBegin,
+            eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
+            const std::chrono::steady_clock::time_point& timeout) override;
+
+  void receive(eprosima::fastdds::rtps::TransportReceiverInterface* nextReceiver,
+               const eprosima::fastrtps::rtps::octet* receiveBuffer, uint32_t receiveBufferSize,
+               const eprosima::fastrtps::rtps::Locator_t& localLocator,
+               const eprosima::fastrtps::rtps::Locator_t& remoteLocator) override;
+
+ private:
+  StatisticsStrippingTransportDescriptor descriptor_;
+  std::atomic<bool> announced_{false};  // the first participant announcement has been seen
+};
+
+/// Replaces each UDPv4 descriptor in qos.transport().user_transports by a
+/// StatisticsStrippingTransportDescriptor wrapping it (the XML profile's descriptor object itself
+/// is not modified; it may be shared with other participants). Other user transports (SHM, which
+/// already drops the submessage itself, TCP, UDPv6) and descriptors already wrapped are left as
+/// they are, so calling it twice changes nothing more. Returns the number of descriptors wrapped.
+///
+/// The builtin transports (qos.transport().use_builtin_transports == true) are created inside
+/// the participant and cannot be wrapped: their messages keep the submessage. Every mapcomm
+/// profile sets useBuiltinTransports to false; a profile that does not should declare its UDPv4
+/// transport explicitly (with SHM if wanted) to get the stripping.
+std::size_t stripStatisticsOnUserTransports(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// Removes the properties fastdds.physical_data.host, .user and .process from qos.properties().
+/// Debian's build (FASTDDS_STATISTICS) puts them into every DomainParticipantQos with empty
+/// values, fills them in (DomainParticipantImpl's constructor) and sends them in every
+/// participant announcement (PDP::set_external_participant_properties_): about 150 bytes of
+/// every SPDP DATA(p) (424 -> 272 bytes on the wire), for the statistics DataWriters only, which
+/// mapcomm does not enable. Returns the number of properties removed.
+std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// Makes the wrapped transports of `qos` (stripStatisticsOnUserTransports first) drop the first
+/// participant announcement (SPDP DATA(p)) the participant sends, if the QoS has initial
+/// announcements (count >= 1, period > 0), which then take its place `period` later. Returns
+/// whether it did.
+///
+/// Why: Fast DDS 2.9 sends that first announcement before it listens (RTPSParticipantImpl::enable
+/// calls BuiltinProtocols::enable, which announces, before it registers the message receivers),
+/// and a peer answers a new participant at once and only once (PDPSimple::assignRemoteEndpoints:
+/// unsent_changes_reset). An answer that arrives in that gap is dropped, and the newcomer learns of
+/// that peer only at the peer's next announcement (its initial announcements if it started
+/// shortly before, else its leaseAnnouncement period), while the peer's SEDP keeps sending to
+/// the newcomer that ignores it. Measured on loopback with initial announcements off: 3 of 3
+/// two-process runs stalled for the 5 s announcement period and sent 20 KB of SEDP instead of
+/// 6 KB; a Cyclone DDS reader missed the Sensor in 3 of 6 runs. Without that first announcement,
+/// the first one a peer hears is sent when the participant listens.
+bool skipFirstAnnouncement(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// All of the above: the one call for a participant QoS taken from an XML profile.
+void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+}  // namespace mapcomm::transport
