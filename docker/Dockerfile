@@ -28,7 +28,7 @@ ARG DEBIAN_FRONTEND=noninteractive
 # lists agree and names the host-only packages left out).
 RUN apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
-      build-essential cmake pkg-config python3 iproute2 \
+      build-essential cmake pkg-config python3 iproute2 nftables \
       libeigen3-dev libopencv-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools \
       libgtest-dev libgmock-dev libbenchmark-dev \

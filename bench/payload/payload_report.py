@@ -11,9 +11,12 @@ abstraction samples with the programs' own records (steps.csv, sensor_steps.csv)
   payload.csv            one row per profile / framework / traffic class / kind / template
   runs/<profile>/<fw>/datagrams.csv   one row per captured datagram with its parts
   runs/<profile>/<fw>/steps_wire.csv  per abstraction step: paper bits, CDR bytes, wire bytes
-  report.md              the tables (per-message breakdown, AS/FI ratios, before/after, checks)
+  report.md              the tables (every level AS/FI and before/after, resends, per-message breakdown, checks)
+  figures.json           the per-run figures of those tables (read by wire_comparison.py)
   bits_per_step.png, abstraction_bytes.png (unless --no-plots; needs python3-matplotlib)
 
+The user samples are decoded with the CDR layout parsed from idl/mapcomm.idl (idl_cdr.py), so the
+benchmark follows the IDL. rtps_pdml.py reads tshark's PDML, payload_tables.py makes the tables.
 Python standard library only (matplotlib only for the plots). Exit status 1 if a check fails.
 """
 import argparse
@@ -22,213 +25,35 @@ import datetime
 import json
 import os
 import re
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from collections import OrderedDict, defaultdict
 
-TOPICS = {"mapcomm_abstraction": "abstraction", "mapcomm_plan": "plan", "mapcomm_hello": "hello"}
-USER_CLASSES = ("abstraction", "plan", "hello")
+from idl_cdr import decode_sample, parse_idl
+from payload_tables import (LEVELS, PARTS, USER_CLASSES, breakdown_table, find, levels_table, md_table, ratio,
+                            resend_table, tool_versions, traffic_table)
+from rtps_pdml import (BUILTIN, SEDP_WRITERS, SM_ACKNACK, SM_DATA, SM_DATA_FRAG, SM_GAP, SM_HEARTBEAT, SM_INFO_DST,
+                       SM_INFO_TS, SM_NAMES, READER_SIDE, WRITER_SIDE, data_layout, entity_ids, parse_packet, run_tshark)
 
-SM_DATA, SM_DATA_FRAG, SM_HEARTBEAT, SM_ACKNACK, SM_GAP = 0x15, 0x16, 0x07, 0x06, 0x08
-SM_INFO_TS, SM_INFO_DST, SM_NACK_FRAG, SM_HB_FRAG = 0x09, 0x0E, 0x12, 0x13
-SM_NAMES = {0x01: "PAD", 0x06: "ACKNACK", 0x07: "HEARTBEAT", 0x08: "GAP", 0x09: "INFO_TS", 0x0C: "INFO_SRC",
-            0x0D: "INFO_REPLY_IP4", 0x0E: "INFO_DST", 0x0F: "INFO_REPLY", 0x12: "NACK_FRAG",
-            0x13: "HEARTBEAT_FRAG", 0x15: "DATA", 0x16: "DATA_FRAG"}
-WRITER_SIDE = (SM_DATA, SM_DATA_FRAG, SM_HEARTBEAT, SM_GAP, SM_HB_FRAG)  # submessages of a writer
-READER_SIDE = (SM_ACKNACK, SM_NACK_FRAG)                                # submessages of a reader
-
-# The byte breakdown. Every datagram's IP total length is the sum of these.
-PARTS = ["ip_udp", "rtps_header", "info_dst", "info_ts", "data_header", "serialized_payload", "cdr_padding",
-         "data_frag_header", "data_frag_payload", "heartbeat", "acknack", "gap", "vendor", "other_submessages",
-         "undecoded"]
-PART_TITLES = {"ip_udp": "IP/UDP", "rtps_header": "RTPS header", "info_dst": "INFO_DST", "info_ts": "INFO_TS",
-               "data_header": "DATA header", "serialized_payload": "serialized payload", "cdr_padding": "CDR padding",
-               "data_frag_header": "DATA_FRAG header", "data_frag_payload": "DATA_FRAG payload",
-               "heartbeat": "HEARTBEAT", "acknack": "ACKNACK", "gap": "GAP", "vendor": "vendor 0x80-0xff",
-               "other_submessages": "other submessages", "undecoded": "undecoded"}
-
-# Builtin entity ids (RTPS 2.3 table 9.2 and Fast DDS).
-BUILTIN = {
-    "000100c2": "spdp", "000100c7": "spdp",
-    "000003c2": "sedp", "000003c7": "sedp", "000004c2": "sedp", "000004c7": "sedp",
-    "000200c2": "wlp", "000200c7": "wlp",
-    "000300c3": "typelookup", "000300c4": "typelookup", "000301c3": "typelookup", "000301c4": "typelookup",
-}
-SEDP_WRITERS = ("000003c2", "000004c2")
+# topic name -> (traffic class, IDL struct)
+TOPICS = {"mapcomm_abstraction": ("abstraction", "Abstraction"), "mapcomm_plan": ("plan", "Plan"),
+          "mapcomm_hello": ("hello", "Hello")}
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+IDL = os.path.join(REPO, "idl", "mapcomm.idl")
+LAYOUT = {cls: parse_idl(IDL)[struct] for cls, struct in TOPICS.values()}  # the samples' CDR layout, from the IDL
 
 
-# ---------------------------------------------------------------------------------------------
-# Decoding
-# ---------------------------------------------------------------------------------------------
-
-def u16(b, o, le):
-    return int.from_bytes(b[o:o + 2], "little" if le else "big")
-
-
-def u32(b, o, le):
-    return int.from_bytes(b[o:o + 4], "little" if le else "big")
-
-
-def align(o, n):
-    return (o + n - 1) // n * n
-
-
-class CdrReader:
-    """Walks plain (final) CDR after the 4-byte encapsulation header (Fast CDR 1.x alignment)."""
-
-    def __init__(self, payload):
-        if len(payload) < 4:
-            raise ValueError("no encapsulation header")
-        self.b = payload[4:]
-        self.le = payload[1] in (1, 3)  # CDR_LE, PL_CDR_LE
-        self.o = 0
-
-    def _take(self, n, al):
-        self.o = align(self.o, al)
-        if self.o + n > len(self.b):
-            raise ValueError("truncated")
-        v = self.b[self.o:self.o + n]
-        self.o += n
-        return v
-
-    def uint(self, n):
-        return int.from_bytes(self._take(n, n), "little" if self.le else "big")
-
-    def octets(self):
-        return self._take(self.uint(4), 1)
-
-    def seq_u32(self):
-        count = self.uint(4)
-        return [self.uint(4) for _ in range(count)]
-
-    def string(self):
-        return self._take(self.uint(4), 1).rstrip(b"\0").decode("utf-8", "replace")
-
-    def size(self):
-        return 4 + self.o  # with the encapsulation header, as serializedSize() counts it
-
-
-def decode_sample(topic, payload):
-    """Returns (cdr_size, info) for a user sample (see idl/mapcomm.idl), or (None, error)."""
-    try:
-        r = CdrReader(payload)
-        if topic == "abstraction":
-            step = r.uint(4)
-            row, col = r.uint(2), r.uint(2)
-            packed = r.octets()
-            return r.size(), {"step": step, "sensor": (row, col), "packed_bytes": len(packed)}
-        if topic == "plan":
-            step = r.uint(4)
-            r.uint(2), r.uint(2)
-            finished = r.uint(1)
-            path_length = r.uint(2)
-            moves = r.octets()
-            applied = r.seq_u32()
-            return r.size(), {"step": step, "finished": finished, "path_length": path_length,
-                              "moves_bytes": len(moves), "applied_steps": applied}
-        if topic == "hello":
-            role = r.string()
-            r.string()
-            r.uint(8)
-            framework = r.string()
-            r.uint(4), r.uint(4)
-            return r.size(), {"role": role, "framework": framework}
-    except ValueError as e:
-        return None, str(e)
-    return None, "unknown topic"
-
-
-def run_tshark(tshark, pcap, err_path):
-    cmd = [tshark, "-n", "-r", pcap, "-T", "pdml", "-J", "frame ip udp rtps"]
-    err = open(err_path, "w")
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=err)
-    return proc, err
-
-
-def field_values(elem, names):
-    """First occurrence of each named field below elem: {name: (show, value, pos, size)}."""
-    out = {}
-    for f in elem.iter("field"):
-        n = f.get("name")
-        if n in names and n not in out:
-            out[n] = (f.get("show"), f.get("value"), f.get("pos"), f.get("size"))
-    return out
-
-
-def parse_packet(pkt):
-    """One captured datagram -> dict with its IP/UDP sizes and RTPS submessages (raw bytes)."""
-    protos = {p.get("name"): p for p in pkt.findall("proto")}
-    d = {"number": None, "time": None, "ip_len": None, "ip_hdr": 20, "udp_len": None, "dport": None,
-         "src_prefix": None, "sms": [], "rtps_size": None}
-    fr = protos.get("frame")
-    if fr is not None:
-        fv = field_values(fr, ("frame.number", "frame.time_epoch"))
-        d["number"] = int(fv["frame.number"][0])
-        d["time"] = float(fv["frame.time_epoch"][0])
-    ip = protos.get("ip")
-    if ip is not None:
-        iv = field_values(ip, ("ip.hdr_len", "ip.len"))
-        d["ip_hdr"] = int(iv["ip.hdr_len"][0])
-        d["ip_len"] = int(iv["ip.len"][0])
-    udp = protos.get("udp")
-    if udp is not None:
-        uv = field_values(udp, ("udp.length", "udp.dstport", "udp.srcport"))
-        d["udp_len"] = int(uv["udp.length"][0])
-        d["dport"] = int(uv["udp.dstport"][0])
-    rtps = protos.get("rtps")
-    if rtps is None:
-        return d
-    d["rtps_size"] = int(rtps.get("size"))
-    for f in rtps:
-        if f.tag != "field":
-            continue
-        name = f.get("name")
-        if name == "rtps.guidPrefix.src" and d["src_prefix"] is None:
-            d["src_prefix"] = f.get("value")
-        elif name == "rtps.sm.id":
-            raw = bytes.fromhex(f.get("value") or "")
-            sm = {"id": int(f.get("show"), 16), "size": int(f.get("size")), "raw": raw}
-            if sm["id"] == SM_DATA:
-                sv = field_values(f, ("rtps.param.topicName", "rtps.param.endpoint_guid"))
-                if "rtps.param.topicName" in sv:
-                    sm["topic_name"] = sv["rtps.param.topicName"][0]
-                if "rtps.param.endpoint_guid" in sv:
-                    sm["endpoint_guid"] = sv["rtps.param.endpoint_guid"][1]
-            d["sms"].append(sm)
-    return d
-
-
-def entity_ids(sm):
-    """(readerId, writerId) hex of a submessage that names endpoints, else (None, None)."""
-    raw, k = sm["raw"], sm["id"]
-    if k in (SM_DATA, SM_DATA_FRAG) and len(raw) >= 16:
-        return raw[8:12].hex(), raw[12:16].hex()
-    if k in (SM_HEARTBEAT, SM_ACKNACK, SM_GAP, SM_NACK_FRAG, SM_HB_FRAG) and len(raw) >= 12:
-        return raw[4:8].hex(), raw[8:12].hex()
-    return None, None
-
-
-def data_layout(sm):
-    """DATA / DATA_FRAG: (header bytes incl. inline QoS, payload bytes, flags). None if short."""
-    raw, k = sm["raw"], sm["id"]
-    if len(raw) < 8:
-        return None
-    flags = raw[1]
-    le = bool(flags & 0x01)
-    start = 8 + u16(raw, 6, le)  # octetsToInlineQos counts from the byte after itself
-    if flags & 0x02:  # inline QoS: a parameter list up to PID_SENTINEL
-        o = start
-        while o + 4 <= len(raw):
-            pid, plen = u16(raw, o, le), u16(raw, o + 2, le)
-            o += 4 + plen
-            if pid == 0x0001:
-                break
-        start = o
-    start = min(start, sm["size"])
-    has_payload = bool(flags & 0x0C) if k == SM_DATA else True  # DATA: D or K flag
-    payload = raw[start:sm["size"]] if has_payload else b""
-    return start, payload, flags
+def decode_user_sample(cls, payload):
+    """(cdr_size, info) of a user sample, decoded with the IDL's layout; (None, error) if it does not parse.
+    info: the fields, with each octet sequence replaced by its length; packed_bytes = their sum (the
+    bit-packed payload / body); bye = an abstraction with an empty payload (docs/protocol.md)."""
+    cdr, values = decode_sample(LAYOUT[cls], payload)
+    if cdr is None:
+        return None, values
+    info = {k: (len(v) if isinstance(v, bytes) else v) for k, v in values.items()}
+    info["packed_bytes"] = sum(len(v) for v in values.values() if isinstance(v, bytes))
+    info["bye"] = cls == "abstraction" and info["packed_bytes"] == 0
+    return cdr, info
 
 
 # ---------------------------------------------------------------------------------------------
@@ -260,7 +85,7 @@ def classify_entity(prefix, entity, endpoint_topics):
     topic = endpoint_topics.get((prefix or "") + entity)
     if topic is None:
         return "user:unmapped"
-    return TOPICS.get(topic, "user:" + topic)
+    return TOPICS[topic][0] if topic in TOPICS else "user:" + topic
 
 
 class Run:
@@ -383,7 +208,7 @@ class Run:
                         split = [(hp, start)]
                         cdr = None
                         if k == SM_DATA and cls in USER_CLASSES and payload:
-                            cdr, info = decode_sample(cls, payload)
+                            cdr, info = decode_user_sample(cls, payload)
                             sample = {"class": cls, "datagram": d["number"], "wire_payload": len(payload),
                                       "cdr": cdr, "info": info if cdr is not None else {},
                                       "error": None if cdr is not None else info, "time": d["time"]}
@@ -429,7 +254,8 @@ class Run:
         for p in PARTS:
             target[p] += parts[p] - sum(c[p] for c in own.values())
         kind = "data" if primary in has_data else "control"
-        steps = [s["info"].get("step") for s in sample_refs if s["class"] == "abstraction" and s["cdr"] is not None]
+        ok = [s for s in sample_refs if s["class"] == "abstraction" and s["cdr"] is not None]
+        steps = [s["info"]["step"] for s in ok if not s["info"]["bye"]]
         for s in sample_refs:
             s["datagram_bytes"] = ip_len
             s["first_in_datagram"] = s is sample_refs[0]
@@ -440,6 +266,7 @@ class Run:
         return {"number": d["number"], "time": d["time"], "ip_len": ip_len, "dport": d["dport"],
                 "parts": parts, "by_class": by_class, "primary": primary, "kind": kind,
                 "mixed": len(set(classes)) > 1, "classes": classes, "abstraction_steps": steps,
+                "bye": any(s["info"]["bye"] for s in ok),
                 "names": " ".join(names)}
 
     def template_of(self, step):
@@ -453,10 +280,20 @@ class Run:
         bad = [s for s in abst if s["cdr"] is None]
         self.check("every abstraction sample on the wire parses as msg::Abstraction", not bad,
                    f"{len(bad)} unparsable" + (f": {bad[0]['error']}" if bad else ""))
-        ok = [s for s in abst if s["cdr"] is not None]
+        ok = [s for s in abst if s["cdr"] is not None and not s["info"]["bye"]]
+        self.byes = sum(1 for s in abst if s["cdr"] is not None and s["info"]["bye"])
         wire_steps = defaultdict(list)
         for s in ok:
             wire_steps[s["info"]["step"]].append(s)
+        plans = [s for s in self.samples if s["class"] == "plan"]
+        self.check("every plan sample on the wire parses as msg::Plan", all(s["cdr"] is not None for s in plans),
+                   f"{sum(s['cdr'] is None for s in plans)} of {len(plans)} unparsable")
+        self.wire_plan_steps = defaultdict(int)
+        for s in plans:
+            if s["cdr"] is not None:
+                self.wire_plan_steps[s["info"]["step"]] += 1
+        sessions = {s["info"]["session"] for s in self.samples if s["class"] in ("abstraction", "plan") and s["cdr"]}
+        self.check("one session id on the data topics (pairing)", len(sessions) <= 1, f"sessions {sorted(sessions)}")
         sent = set(self.sensor_steps)
         missing = sorted(sent - set(wire_steps))
         extra = sorted(set(wire_steps) - sent)
@@ -504,7 +341,7 @@ class Run:
                     template = ""
                     if cls == "abstraction" and r["kind"] == "data":
                         template = self.template_of(r["abstraction_steps"][0]) if r["abstraction_steps"] \
-                            else "unknown"
+                            else "bye" if r["bye"] else "unknown"
                     g = group(cls, r["kind"], template)
                     g["datagrams"] += 1
                 else:
@@ -523,9 +360,11 @@ class Run:
             rec = by_number[s["datagram"]]
             if rec["primary"] != "abstraction" or rec["kind"] != "data":
                 continue
-            template = self.template_of(rec["abstraction_steps"][0])
+            template = self.template_of(rec["abstraction_steps"][0]) if rec["abstraction_steps"] else "bye"
             g = groups[("abstraction", "data", template)]
             g["samples"] += 1
+            if s["info"]["bye"]:
+                continue
             g["steps"].add(step)
             a = self.steps.get(step)
             if a and int(a["theta"]) != -1:
@@ -607,6 +446,40 @@ class Run:
                         "wire_bytes": wire_bytes})
         return out
 
+    def figures(self, rows):
+        """Everything the reports compare, for this run (also written to figures.json)."""
+        def g(traffic, kind="all", template="all", key="wire_bytes"):
+            return (find(rows, traffic=traffic, kind=kind, template=template) or {key: 0})[key]
+        informed = [s for s in self.steps.values() if int(s["theta"]) != -1]
+        control = {cls: sum(1 for r in self.records if r["primary"] == cls and r["kind"] == "control"
+                            and re.search(r"\b(HEARTBEAT|ACKNACK)\b", r["names"])) for cls in ("abstraction", "plan")}
+        s, ss = self.summary, self.sensor_summary
+        steps = s.get("steps") or len(self.steps)
+        f = OrderedDict([
+            ("label", self.label), ("profile", self.profile), ("framework", self.framework), ("loss", self.loss),
+            ("rc", self.rc), ("seconds", self.seconds), ("dir", self.dir),
+            ("loop_seconds", max(self.loop[1] - self.loop[0], 0.0)),
+            ("actor_steps", steps), ("informed", len(informed)), ("sensor_sent", len(self.sensor_steps)),
+            ("bits", sum(int(x["bits"]) for x in informed) / 8.0),
+            ("cdr", sum(int(x["payload_bytes"]) for x in informed)),
+            ("abst_data", g("abstraction", "data")), ("abst_data_datagrams", g("abstraction", "data", key="datagrams")),
+            ("abst_all", g("abstraction")), ("plan", g("plan")), ("hello", g("hello")), ("discovery", g("discovery")),
+            ("discovery_hello", g("discovery") + g("hello")), ("loop", g("total", key="loop_wire_bytes")),
+            ("total", g("total")), ("total_datagrams", len(self.records)),
+            ("ctl_abstraction", control["abstraction"]), ("ctl_plan", control["plan"]),
+            ("wire_abstractions", sum(len(v) for v in self.wire_steps.values())),
+            ("wire_abstraction_steps", len(self.wire_steps)), ("byes", self.byes),
+            ("wire_plans", sum(self.wire_plan_steps.values())), ("wire_plan_steps", len(self.wire_plan_steps))])
+        f["per_actor_step"] = f["total"] / max(steps, 1)
+        f["abst_mean_datagram"] = f["abst_data"] / max(f["abst_data_datagrams"], 1)
+        for key in ("plan_resends", "duplicate_samples", "foreign_samples", "rejected_samples", "sensor_timeouts",
+                    "sensor_seed", "reached_goal", "accumulated_cost", "messages"):
+            f[key] = s.get(key, "?")
+        for key in ("abstraction_resends", "duplicate_samples", "rejected_samples", "foreign_samples", "lost_actor"):
+            f[("" if key == "abstraction_resends" else "sensor_") + key] = ss.get(key, "?")
+        f["checks_failed"] = [name for name, ok, _ in self.checks if not ok]
+        return f
+
     def write_steps(self, series):
         path = os.path.join(self.dir, "steps_wire.csv")
         with open(path, "w", newline="") as f:
@@ -615,169 +488,6 @@ class Run:
             w.writeheader()
             for r in series:
                 w.writerow(r)
-
-
-# ---------------------------------------------------------------------------------------------
-# Report
-# ---------------------------------------------------------------------------------------------
-
-def fmt(x, digits=1):
-    if x == "" or x is None:
-        return ""
-    if isinstance(x, float):
-        return f"{x:,.{digits}f}"
-    return f"{x:,}"
-
-
-def ratio(a, b):
-    return a / b if b else float("nan")
-
-
-def md_table(header, rows):
-    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" if i == 0 else "---:" for i in range(len(header))) + "|"]
-    for r in rows:
-        out.append("| " + " | ".join(str(c) for c in r) + " |")
-    return "\n".join(out)
-
-
-def find(rows, **kw):
-    for r in rows:
-        if all(str(r[k]) == str(v) for k, v in kw.items()):
-            return r
-    return None
-
-
-def level_figures(run, rows):
-    """The five levels of the AS/FI comparison for one run (totals, and abstractions sent)."""
-    informed = [s for s in run.steps.values() if int(s["theta"]) != -1]
-    bits = sum(int(s["bits"]) for s in informed)
-    cdr = sum(int(s["payload_bytes"]) for s in informed)
-    ad = find(rows, traffic="abstraction", kind="data", template="all")
-    aa = find(rows, traffic="abstraction", kind="all", template="all")
-    tot = find(rows, traffic="total", kind="all", template="all")
-    return {"messages": len(informed), "sent": len(run.sensor_steps), "bits": bits / 8.0, "cdr": cdr,
-            "abst_data": ad["wire_bytes"], "abst_all": aa["wire_bytes"], "loop": tot["loop_wire_bytes"],
-            "total": tot["wire_bytes"]}
-
-
-LEVELS = [("bits", "paper bits n / 8 (steps.csv bits)"),
-          ("cdr", "serialized CDR payload (steps.csv payload_bytes)"),
-          ("abst_data", "abstraction DATA datagrams on the wire (IP+UDP+RTPS)"),
-          ("abst_all", "abstraction topic on the wire, with its HEARTBEAT/ACKNACK/GAP datagrams"),
-          ("loop", "everything on the wire during the lock-step loop (first to last abstraction)"),
-          ("total", "everything captured: discovery, hello, plan and abstraction topics, whole run")]
-
-
-def breakdown_table(runs_rows):
-    header = ["profile", "framework", "template", "messages", "n bits", "CDR (program)"] + \
-             [PART_TITLES[p] for p in ("ip_udp", "rtps_header", "info_dst", "info_ts", "data_header",
-                                       "serialized_payload", "cdr_padding", "heartbeat", "vendor")] + \
-             ["other", "bytes / message", "topic control / message", "total / message"]
-    out = []
-    for run, rows in runs_rows:
-        ctl = find(rows, traffic="abstraction", kind="control", template="")
-        ctl_bytes = ctl["wire_bytes"] if ctl else 0
-        dr = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == 0]
-        dr.sort(key=lambda r: (r["template"] != "full", int(r["template"].split("=")[1])
-                               if r["template"].startswith("theta=") else 0))
-        allrow = find(rows, traffic="abstraction", kind="data", template="all")
-        for r in dr + ([allrow] if allrow else []):
-            n = r["datagrams"]
-            if not n:
-                continue
-            main = ("ip_udp", "rtps_header", "info_dst", "info_ts", "data_header", "serialized_payload",
-                    "cdr_padding", "heartbeat", "vendor")
-            other = r["wire_bytes"] - sum(r[p] for p in main)
-            tot_msgs = allrow["datagrams"] if allrow else n
-            per_ctl = ctl_bytes / tot_msgs if tot_msgs else 0.0
-            out.append([run.label, run.framework.upper(), r["template"] if r["aggregate"] == 0 else "**all**", n,
-                        fmt(r["paper_bits"] / n), fmt(r["program_serialized_bytes"] / n)] +
-                       [fmt(r[p] / n) for p in main] + [fmt(other / n), fmt(r["wire_bytes"] / n),
-                                                        fmt(per_ctl), fmt(r["wire_bytes"] / n + per_ctl)])
-    return md_table(header, out)
-
-
-def traffic_table(runs_rows):
-    header = ["profile", "framework", "traffic", "kind", "datagrams", "bytes", "IP/UDP", "RTPS hdr", "INFO_DST",
-              "INFO_TS", "DATA hdr", "payload", "pad", "DATA_FRAG", "HEARTBEAT", "ACKNACK", "GAP", "vendor", "other"]
-    out = []
-    for run, rows in runs_rows:
-        for r in rows:
-            if r["traffic"] == "abstraction" and r["kind"] == "data":
-                if r["aggregate"] == 0:
-                    continue
-            elif r["aggregate"] == 1 and r["traffic"] in USER_CLASSES:
-                continue
-            other = r["other_submessages"] + r["undecoded"]
-            out.append([run.label, run.framework.upper(), ("**%s**" % r["traffic"]) if r["aggregate"] else r["traffic"],
-                        r["kind"], fmt(r["datagrams"]), fmt(r["wire_bytes"]), fmt(r["ip_udp"]), fmt(r["rtps_header"]),
-                        fmt(r["info_dst"]), fmt(r["info_ts"]), fmt(r["data_header"]), fmt(r["serialized_payload"]),
-                        fmt(r["cdr_padding"]), fmt(r["data_frag_header"] + r["data_frag_payload"]),
-                        fmt(r["heartbeat"]), fmt(r["acknack"]), fmt(r["gap"]), fmt(r["vendor"]), fmt(other)])
-    return md_table(header, out)
-
-
-def ratio_table(label, as_fig, fi_fig):
-    header = ["level", "AS bytes", "FI bytes", "AS / FI", "reduction", "AS per message", "FI per message",
-              "AS / FI per message"]
-    out = []
-    for key, title in LEVELS:
-        a, f = as_fig[key], fi_fig[key]
-        pa, pf = a / max(as_fig["messages"], 1), f / max(fi_fig["messages"], 1)
-        out.append([title, fmt(float(a)), fmt(float(f)), "%.4f" % ratio(a, f), "%.1f %%" % (100 * (1 - ratio(a, f))),
-                    fmt(pa), fmt(pf), "%.4f" % ratio(pa, pf)])
-    return md_table(header, out)
-
-
-def before_after_table(runs_rows, labels):
-    header = ["profile", "framework", "messages", "abstraction DATA / msg", "abstraction control / msg (loop)",
-              "plan topic / msg (loop)", "discovery + builtin (loop)", "all traffic / msg (loop)",
-              "AS/FI (loop)", "discovery + builtin (run)", "total (run)", "total / msg (run)", "AS/FI (run)",
-              "sensor timeouts", "goal", "run s"]
-    figs = {(run.label, run.framework): (run, rows) for run, rows in runs_rows}
-    out = []
-    for label in labels:
-        loop, tot = {}, {}
-        for fw in ("as", "fi"):
-            if (label, fw) in figs:
-                t = find(figs[(label, fw)][1], traffic="total", kind="all", template="all")
-                loop[fw], tot[fw] = t["loop_wire_bytes"], t["wire_bytes"]
-        for fw in ("as", "fi"):
-            if (label, fw) not in figs:
-                continue
-            run, rows = figs[(label, fw)]
-
-            def g(key="wire_bytes", **kw):
-                return (find(rows, **kw) or {key: 0})[key]
-            msgs = max(len(run.sensor_steps), 1)
-            ad = g(traffic="abstraction", kind="data", template="all")
-            actl = g("loop_wire_bytes", traffic="abstraction", kind="all", template="all") - \
-                g("loop_wire_bytes", traffic="abstraction", kind="data", template="all")
-            both = len(loop) == 2
-            out.append([label, fw.upper(), len(run.sensor_steps), fmt(ad / msgs), fmt(actl / msgs),
-                        fmt(g("loop_wire_bytes", traffic="plan", kind="all", template="all") / msgs),
-                        fmt(g("loop_wire_bytes", traffic="discovery", kind="all", template="all")),
-                        fmt(loop[fw] / msgs), "%.4f" % ratio(loop["as"], loop["fi"]) if both else "",
-                        fmt(g(traffic="discovery", kind="all", template="all")), fmt(tot[fw]), fmt(tot[fw] / msgs),
-                        "%.4f" % ratio(tot["as"], tot["fi"]) if both else "",
-                        run.summary.get("sensor_timeouts", "?"), "yes" if run.summary.get("reached_goal") else "no",
-                        "%.1f" % run.seconds])
-    return md_table(header, out)
-
-
-def tool_versions(tshark):
-    v = {}
-    try:
-        v["tshark"] = subprocess.run([tshark, "-v"], capture_output=True, text=True, timeout=30).stdout.splitlines()[0]
-    except (OSError, IndexError, subprocess.SubprocessError):
-        v["tshark"] = "?"
-    try:
-        out = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "libfastrtps2.9"], capture_output=True,
-                             text=True, timeout=30).stdout.strip()
-        v["fastdds"] = "libfastrtps2.9 " + out if out else "?"
-    except (OSError, subprocess.SubprocessError):
-        v["fastdds"] = "?"
-    return v
 
 
 def main():
@@ -821,6 +531,7 @@ def main():
         series = run.step_series()
         run.write_steps(series)
         run.series = series
+        run.fig = run.figures(rows)
         runs_rows.append((run, rows))
         all_rows.extend(rows)
 
@@ -830,6 +541,10 @@ def main():
         w.writeheader()
         for r in all_rows:
             w.writerow(r)
+
+    with open(os.path.join(args.out, "figures.json"), "w") as f:
+        json.dump({"scenario": args.scenario_name, "command": args.command,
+                   "runs": [run.fig for run, _ in runs_rows]}, f, indent=1)
 
     plots = []
     plot_note = ""
@@ -849,11 +564,10 @@ def main():
     L.append(f"Made by `{args.command}` on {datetime.date.today().isoformat()}.\n" if args.command else "")
     for n in args.note:
         L.append(f"> {n}\n")
-    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
     def shown(path):
-        if os.path.isabs(path) and os.path.commonpath([repo, os.path.abspath(path)]) == repo:
-            return os.path.relpath(path, repo)
+        if os.path.isabs(path) and os.path.commonpath([REPO, os.path.abspath(path)]) == REPO:
+            return os.path.relpath(path, REPO)
         return path
     L.append(f"- Scenario: `{shown(args.scenario)}`")
     for label in labels:
@@ -872,38 +586,34 @@ def main():
     L.append("- 'CDR padding' is the 0..3 bytes Fast DDS appends after the serialized payload to keep the next "
              "submessage 4-byte aligned; 'serialized payload' is the CDR size the programs report.\n")
 
-    summary = []
-    for label in labels:
-        pair = {run.framework: (run, rows) for run, rows in runs_rows if run.label == label}
-        if "as" in pair and "fi" in pair:
-            a, f = level_figures(*pair["as"]), level_figures(*pair["fi"])
-            pct = {k: 100 * ratio(a[k], f[k]) for k, _ in LEVELS}
-            summary.append(f"- Profile `{label}`: AS needs {pct['bits']:.1f} % of FI's paper bits "
-                           f"({100 - pct['bits']:.1f} % less), {pct['cdr']:.1f} % of its serialized payload, "
-                           f"{pct['abst_data']:.1f} % of its abstraction datagrams on the wire, "
-                           f"{pct['abst_all']:.1f} % of its abstraction topic with the topic's control traffic, "
-                           f"{pct['loop']:.1f} % of everything on the wire during the loop and "
-                           f"{pct['total']:.1f} % of everything over the whole run ({100 - pct['total']:.1f} % less).")
-    if summary:
+    figs = {(run.label, run.framework): run.fig for run, _ in runs_rows}
+    if any((label, "as") in figs and (label, "fi") in figs for label in labels):
         L.append("## Summary\n")
-        L.extend(summary)
-        L.append("")
-    L.append("## Runs\n")
-    rr = []
-    for run, rows in runs_rows:
-        s = run.summary
-        resent = sum(len(v) - 1 for v in run.wire_steps.values())
-        rr.append([run.label, run.framework.upper(), run.loss, s.get("steps", "?"), len(run.sensor_steps),
-                   s.get("messages", "?"), resent, s.get("sensor_timeouts", "?"), s.get("rejected_samples", "?"),
-                   "yes" if s.get("reached_goal") else "no", "%.1f" % run.seconds,
-                   "%.2f" % (run.loop[1] - run.loop[0]) if run.loop[1] >= run.loop[0] else "",
-                   len(run.records), run.rc])
+    for label in labels:
+        a, f = figs.get((label, "as")), figs.get((label, "fi"))
+        if a and f:
+            pct = {k: 100 * ratio(a[k], f[k]) for k, _ in LEVELS}
+            L.append(f"- Profile `{label}`: AS needs {pct['bits']:.1f} % of FI's paper bits, {pct['cdr']:.1f} % of its "
+                     f"serialized payload, {pct['abst_data']:.1f} % of its abstraction datagrams, {pct['abst_all']:.1f} % "
+                     f"of its abstraction topic with control traffic, {pct['plan']:.1f} % of its plan topic and "
+                     f"{pct['total']:.1f} % of everything over the whole run; {a['per_actor_step']:.1f} bytes per "
+                     f"Actor step (FI {f['per_actor_step']:.1f}); mean AS abstraction datagram "
+                     f"{a['abst_mean_datagram']:.1f} bytes.")
+    L.append("\n## Runs\n")
+    rr = [[f["label"], f["framework"].upper(), f["loss"], f["actor_steps"], f["sensor_sent"], f["messages"],
+           f["sensor_timeouts"], "yes" if f["reached_goal"] is True else "no", "%.1f" % f["seconds"],
+           "%.2f" % f["loop_seconds"], f["total_datagrams"], f["rc"]] for f in (run.fig for run, _ in runs_rows)]
     L.append(md_table(["profile", "framework", "loss %", "actor steps", "abstractions sent", "abstractions applied",
-                       "abstractions resent", "sensor timeouts", "rejected", "goal", "run s", "loop s",
-                       "datagrams", "exit"], rr))
+                       "sensor timeouts", "goal", "run s", "loop s", "datagrams", "exit"], rr))
     L.append("\n'loss %': datagrams dropped at random on input (--loss; the capture still sees them). "
-             "'abstractions resent': abstraction samples seen on the wire more than once (repairs). "
              "'loop s': first to last abstraction datagram.\n")
+    L.append("## Resends and duplicates\n")
+    L.append("On the wire: samples of the topic and the distinct steps they carry; the difference is resends "
+             "(by the application under the lean protocol, by RTPS repairs under RELIABLE). Beside them the "
+             "programs' own counters: summary.json plan_resends, duplicate_samples, rejected_samples, "
+             "foreign_samples and sensor_summary.json abstraction_resends, duplicate_samples, ... 'byes' are the "
+             "Sensor's empty-payload answers to the finished plan (docs/protocol.md).\n")
+    L.append(resend_table([run.fig for run, _ in runs_rows]))
     L.append("")
 
     L.append("## Where each abstraction message's bytes go (mean bytes per message)\n")
@@ -913,22 +623,12 @@ def main():
     L.append(breakdown_table(runs_rows))
     L.append("")
 
-    for label in labels:
-        pair = {run.framework: (run, rows) for run, rows in runs_rows if run.label == label}
-        if "as" in pair and "fi" in pair:
-            a, f = level_figures(*pair["as"]), level_figures(*pair["fi"])
-            L.append(f"## AS / FI at every level (profile `{label}`)\n")
-            L.append(f"Totals over the run; 'per message' divides by the abstractions applied (AS {a['messages']}, "
-                     f"FI {f['messages']}). The paper's reduction is the first line.\n")
-            L.append(ratio_table(label, a, f))
-            L.append("")
-
-    if len(labels) > 1:
-        L.append("## Before / after: DDS profiles\n")
-        L.append("Same scenario, seed and benchmark; bytes per abstraction message ('/ msg' divides by the "
-                 "abstractions sent).\n")
-        L.append(before_after_table(runs_rows, labels))
-        L.append("")
+    L.append("## Every level: AS / FI" + (" and before / after" if len(labels) > 1 else "") + "\n")
+    L.append("Bytes over the whole run unless the line says otherwise; the after/before columns divide the "
+             "later profile's figure by the first profile's. HEARTBEAT/ACKNACK datagrams are the datagrams of a "
+             "data topic that carry no sample, only RTPS control.\n")
+    L.append(levels_table(figs, labels))
+    L.append("")
 
     L.append("## All traffic by class and kind\n")
     L.append("'data' = datagrams carrying samples of the class, 'control' = HEARTBEAT / ACKNACK / GAP only. "
