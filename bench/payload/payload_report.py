@@ -532,6 +532,12 @@ def main():
         run.write_steps(series)
         run.series = series
         run.fig = run.figures(rows)
+        if run.fig["ctl_abstraction"] == run.fig["ctl_plan"] == 0:  # no RTPS repairs: every resend is the programs'
+            wa = run.fig["wire_abstractions"] - run.fig["wire_abstraction_steps"]
+            wp = run.fig["wire_plans"] - run.fig["wire_plan_steps"]
+            run.check("resends on the wire = the programs' counters (abstraction_resends, plan_resends)",
+                      wa == run.fig["abstraction_resends"] and wp == run.fig["plan_resends"],
+                      f"abstractions {wa} / {run.fig['abstraction_resends']}, plans {wp} / {run.fig['plan_resends']}")
         runs_rows.append((run, rows))
         all_rows.extend(rows)
 
