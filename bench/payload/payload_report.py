@@ -523,8 +523,9 @@ def main():
                   f"{captured} bytes captured")
         bad_rows = [r for r in rows if r["wire_bytes"] != sum(r[p] for p in PARTS)]
         run.check("every CSV row: wire_bytes = sum of its parts", not bad_rows, f"{len(bad_rows)} rows differ")
-        ad = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data"]
-        run.check("abstraction rows: serialized_payload = program's sizes (steps.csv, sensor_steps.csv)",
+        ad = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == 0
+              and r["template"] != "bye"]
+        run.check("abstraction rows but the byes: serialized_payload = program's sizes (steps.csv, sensor_steps.csv)",
                   all(r["serialized_payload"] == r["program_serialized_bytes"] == r["sensor_serialized_bytes"]
                       for r in ad), "")
         run.write_datagrams()

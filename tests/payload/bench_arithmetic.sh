@@ -6,7 +6,14 @@
 #   - the non-aggregate rows of a run add up to the run's total row and to all its datagrams;
 #   - the abstraction rows' serialized_payload = the serialized size the programs report:
 #     steps.csv payload_bytes (Actor) and sensor_steps.csv serialized_bytes (Sensor), summed over
-#     the abstraction samples found on the wire; and every sent abstraction was captured.
+#     the abstraction samples found on the wire; and every sent abstraction was captured;
+#   - the Sensor's byes: at least one, 16 CDR bytes each;
+#   - figures.json (what the reports compare) against datagrams.csv: total, per topic, mean
+#     abstraction datagram;
+#   - the default (lean) profile: no HEARTBEAT / ACKNACK / GAP on the plan and abstraction topics;
+#   - resends on the wire = summary.json plan_resends and sensor_summary.json abstraction_resends;
+#     no foreign or rejected samples;
+#   - the benchmark's own checks all passed.
 #   usage: bench_arithmetic.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 BUILD=$(cd "$1" && pwd)
@@ -25,8 +32,9 @@ timeout 270 "$SRC/bench/payload/run-payload-bench" --scenario "$SCENARIO" --buil
   --set sensor.horizon=5 --run-timeout 60 --no-plots > "$WORK/bench.log" 2>&1 || { cat "$WORK/bench.log" >&2; fail "benchmark"; }
 [ -s "$WORK/out/report.md" ] || fail "no report.md"
 python3 - "$WORK/out" <<'PY'
-import csv, os, sys
+import csv, json, os, re, sys
 out = sys.argv[1]
+figures = json.load(open(os.path.join(out, "figures.json")))["runs"]
 PARTS = ["ip_udp", "rtps_header", "info_dst", "info_ts", "data_header", "serialized_payload", "cdr_padding",
          "data_frag_header", "data_frag_payload", "heartbeat", "acknack", "gap", "vendor", "other_submessages",
          "undecoded"]
@@ -59,13 +67,54 @@ for profile, fw in runs:
                for x in g["abstraction_steps"].split(";") if x]
     if sorted(set(on_wire)) != sorted(sensor) or len(sensor) != 5:
         bad.append(f"{fw}: abstractions on the wire {sorted(set(on_wire))}, sent {sorted(sensor)} (expected 5)")
-    wire_payload = sum(int(g["serialized_payload"]) for g in grams if g["traffic"] == "abstraction" and g["kind"] == "data")
+    # abstraction datagrams: those carrying a step, and the byes (empty payload, no step: 16 CDR bytes)
+    adata = [g for g in grams if g["traffic"] == "abstraction" and g["kind"] == "data"]
+    byes = [g for g in adata if not g["abstraction_steps"]]
+    wire_payload = sum(int(g["serialized_payload"]) for g in adata if g["abstraction_steps"])
     actor = sum(int(steps[s]["payload_bytes"]) for s in on_wire)
     sent = sum(int(sensor[s]["serialized_bytes"]) for s in on_wire)
-    row = [r for r in mine if r["traffic"] == "abstraction" and r["kind"] == "data" and r["template"] == "all"]
-    if not (wire_payload == actor == sent == int(row[0]["serialized_payload"]) == int(row[0]["program_serialized_bytes"])):
+    row = [r for r in mine if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == "0"
+           and r["template"] != "bye"]
+    if not (wire_payload == actor == sent == sum(int(r["serialized_payload"]) for r in row)
+            == sum(int(r["program_serialized_bytes"]) for r in row)):
         bad.append(f"{fw}: serialized payload on the wire {wire_payload}, steps.csv {actor}, sensor_steps.csv {sent}, "
-                   f"payload.csv {row[0]['serialized_payload'] if row else None}")
+                   f"payload.csv {sum(int(r['serialized_payload']) for r in row)}")
+    if not byes or any(int(g["serialized_payload"]) != 16 for g in byes):
+        bad.append(f"{fw}: byes {[(g['frame'], g['serialized_payload']) for g in byes]} (expected >= 1, 16 CDR bytes each)")
+    # figures.json (what the reports compare) against the datagrams and the programs' counters
+    fig = [f for f in figures if (f["label"], f["framework"]) == (profile, fw)]
+    if len(fig) != 1:
+        bad.append(f"{fw}: {len(fig)} entries in figures.json")
+        continue
+    f = fig[0]
+    by = {}
+    for g in grams:
+        by[g["traffic"]] = by.get(g["traffic"], 0) + int(g["ip_bytes"])
+    if f["total"] != captured or f["abst_all"] + f["plan"] + f["discovery_hello"] != captured \
+            or f["abst_all"] != by.get("abstraction", 0) or f["plan"] != by.get("plan", 0):
+        bad.append(f"{fw}: figures.json total {f['total']}, abstraction {f['abst_all']}, plan {f['plan']}, "
+                   f"discovery+hello {f['discovery_hello']}; datagrams {captured}, by class {by}")
+    if abs(f["abst_mean_datagram"] * len(adata) - sum(int(g["ip_bytes"]) for g in adata)) > 0.01 * len(adata):
+        bad.append(f"{fw}: mean abstraction datagram {f['abst_mean_datagram']} over {len(adata)} datagrams")
+    # The default profile (the lean protocol): no RTPS control on the data topics, not even piggy-backed.
+    control = [g for g in grams if g["traffic"] in ("abstraction", "plan")
+               and re.search(r"\b(HEARTBEAT|ACKNACK|GAP)\b", g["submessages"])]
+    if control or f["ctl_abstraction"] or f["ctl_plan"]:
+        bad.append(f"{fw}: {len(control)} data-topic datagrams with RTPS control (figures: "
+                   f"{f['ctl_abstraction']} + {f['ctl_plan']}); frames {[g['frame'] for g in control[:5]]}")
+    # Every resend on the wire is one the programs counted (BEST_EFFORT: RTPS never repairs).
+    summary = json.load(open(os.path.join(d, "summary.json")))
+    ssum = json.load(open(os.path.join(d, "sensor_summary.json")))
+    if f["wire_plans"] - f["wire_plan_steps"] != summary["plan_resends"] or \
+            f["wire_abstractions"] - f["wire_abstraction_steps"] != ssum["abstraction_resends"] or \
+            f["wire_abstraction_steps"] != len(sensor) or f["byes"] != len(byes):
+        bad.append(f"{fw}: wire plans {f['wire_plans']} for {f['wire_plan_steps']} steps, plan_resends "
+                   f"{summary['plan_resends']}; wire abstractions {f['wire_abstractions']} for "
+                   f"{f['wire_abstraction_steps']} steps, abstraction_resends {ssum['abstraction_resends']}; "
+                   f"byes {f['byes']} / {len(byes)}")
+    if summary["foreign_samples"] or ssum["foreign_samples"] or summary["rejected_samples"]:
+        bad.append(f"{fw}: foreign {summary['foreign_samples']} / {ssum['foreign_samples']}, "
+                   f"rejected {summary['rejected_samples']}")
     for s in on_wire:
         if int(steps[s]["payload_bytes"]) != int(sensor[s]["serialized_bytes"]):
             bad.append(f"{fw} step {s}: steps.csv and sensor_steps.csv disagree")
