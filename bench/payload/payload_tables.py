@@ -76,7 +76,7 @@ def levels_table(figs, labels):
         for label in labels:
             a, f = figs.get((label, "as")), figs.get((label, "fi"))
             row += [num(a[key], digits) if a else "", num(f[key], digits) if f else "",
-                    "%.4f" % ratio(a[key], f[key]) if a and f else ""]
+                    "%.4f" % ratio(a[key], f[key]) if a and f and f[key] else ""]
         for before, after in pairs:
             for fw in ("as", "fi"):
                 x, y = figs.get((before, fw)), figs.get((after, fw))
