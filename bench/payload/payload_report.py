@@ -525,8 +525,11 @@ def main():
         run.check("every CSV row: wire_bytes = sum of its parts", not bad_rows, f"{len(bad_rows)} rows differ")
         ad = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == 0
               and r["template"] != "bye"]
-        run.check("abstraction rows but the byes: serialized_payload = program's sizes (steps.csv, sensor_steps.csv)",
-                  all(r["serialized_payload"] == r["program_serialized_bytes"] == r["sensor_serialized_bytes"]
+        # (the Actor's steps.csv has the sizes of the samples it applied: after a Sensor timeout, fewer)
+        run.check("abstraction rows but the byes: serialized_payload = sensor_steps.csv sizes"
+                  + ("" if run.summary.get("sensor_timeouts") else " = steps.csv sizes"),
+                  all(r["serialized_payload"] == r["sensor_serialized_bytes"] and (
+                      run.summary.get("sensor_timeouts") or r["serialized_payload"] == r["program_serialized_bytes"])
                       for r in ad), "")
         run.write_datagrams()
         series = run.step_series()
