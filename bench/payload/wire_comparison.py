@@ -177,14 +177,21 @@ def main():
     if wall:
         L.append("## Wall time (two-process Mars run, 0 % loss, no capture)\n")
         L.append("Alternating runs in one sitting; seconds from mapcomm-run's start to its exit.\n")
-        L.append(md_table(["run", "profile", "seconds", "exit"], [[w["run"], w["label"], w["seconds"], w["rc"]] for w in wall]))
+        L.append(md_table(["run", "profile", "seconds", "exit", "load average (1 min)"],
+                          [[w["run"], w["label"], w["seconds"], w["rc"], w.get("load1", "")] for w in wall]))
         L.append("")
         rows = [[label, len(v), "%.3f" % statistics.mean(v), "%.3f" % statistics.median(v), "%.3f" % min(v),
                  "%.3f" % max(v)] for label, v in wall_by.items()]
         L.append(md_table(["profile", "runs", "mean s", "median s", "min s", "max s"], rows))
         if before in wall_by and after in wall_by:
-            L.append(f"\nlean / reliable: mean {statistics.mean(wall_by[after]) / statistics.mean(wall_by[before]):.3f}, "
-                     f"median {statistics.median(wall_by[after]) / statistics.median(wall_by[before]):.3f}.")
+            pairs = {}
+            for w in wall:
+                pairs.setdefault(w["run"], {})[w["label"]] = float(w["seconds"])
+            pr = [p[after] / p[before] for p in pairs.values() if before in p and after in p]
+            L.append(f"\n{after} / {before}: mean {statistics.mean(wall_by[after]) / statistics.mean(wall_by[before]):.3f}, "
+                     f"median {statistics.median(wall_by[after]) / statistics.median(wall_by[before]):.3f}; per "
+                     f"alternating pair: median {statistics.median(pr):.3f} (from {min(pr):.3f} to {max(pr):.3f}). "
+                     f"Load average during the runs (other builds on the host's cores) is in wall.tsv.")
         L.append("")
     L.append("The full reports (every table, the per-message breakdown, the checks): "
              + ", ".join(f"`{os.path.basename(os.path.normpath(d))}/report.md`" for d in args.bench) + ".\n")
