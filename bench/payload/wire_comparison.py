@@ -191,7 +191,7 @@ def main():
             L.append(f"\n{after} / {before}: mean {statistics.mean(wall_by[after]) / statistics.mean(wall_by[before]):.3f}, "
                      f"median {statistics.median(wall_by[after]) / statistics.median(wall_by[before]):.3f}; per "
                      f"alternating pair: median {statistics.median(pr):.3f} (from {min(pr):.3f} to {max(pr):.3f}). "
-                     f"Load average during the runs (other builds on the host's cores) is in wall.tsv.")
+                     f"The load average shows what else ran on the host's cores.")
         L.append("")
     L.append("The full reports (every table, the per-message breakdown, the checks): "
              + ", ".join(f"`{os.path.basename(os.path.normpath(d))}/report.md`" for d in args.bench) + ".\n")
