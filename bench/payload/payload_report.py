@@ -470,6 +470,13 @@ class Run:
             ("wire_abstractions", sum(len(v) for v in self.wire_steps.values())),
             ("wire_abstraction_steps", len(self.wire_steps)), ("byes", self.byes),
             ("wire_plans", sum(self.wire_plan_steps.values())), ("wire_plan_steps", len(self.wire_plan_steps))])
+        # Turn-around times from the capture: plan -> the next abstraction datagram (the Sensor's
+        # answer) and abstraction -> the next plan (the Actor's step), median and 90th percentile in ms.
+        ev = [(r["time"], r["primary"]) for r in self.records if r["kind"] == "data" and r["primary"] in ("plan", "abstraction")]
+        for name, first, second in (("sensor_turn", "plan", "abstraction"), ("actor_turn", "abstraction", "plan")):
+            gaps = sorted(1e3 * (t2 - t1) for (t1, c1), (t2, c2) in zip(ev, ev[1:]) if c1 == first and c2 == second)
+            f[name + "_ms_p50"] = gaps[len(gaps) // 2] if gaps else 0.0
+            f[name + "_ms_p90"] = gaps[int(0.9 * len(gaps))] if gaps else 0.0
         f["per_actor_step"] = f["total"] / max(steps, 1)
         f["abst_mean_datagram"] = f["abst_data"] / max(f["abst_data_datagrams"], 1)
         for key in ("plan_resends", "duplicate_samples", "foreign_samples", "rejected_samples", "sensor_timeouts",
@@ -612,11 +619,15 @@ def main():
     L.append("\n## Runs\n")
     rr = [[f["label"], f["framework"].upper(), f["loss"], f["actor_steps"], f["sensor_sent"], f["messages"],
            f["sensor_timeouts"], "yes" if f["reached_goal"] is True else "no", "%.1f" % f["seconds"],
-           "%.2f" % f["loop_seconds"], f["total_datagrams"], f["rc"]] for f in (run.fig for run, _ in runs_rows)]
+           "%.2f" % f["loop_seconds"], "%.1f / %.1f" % (f["sensor_turn_ms_p50"], f["sensor_turn_ms_p90"]),
+           "%.1f / %.1f" % (f["actor_turn_ms_p50"], f["actor_turn_ms_p90"]), f["total_datagrams"], f["rc"]]
+          for f in (run.fig for run, _ in runs_rows)]
     L.append(md_table(["profile", "framework", "loss %", "actor steps", "abstractions sent", "abstractions applied",
-                       "sensor timeouts", "goal", "run s", "loop s", "datagrams", "exit"], rr))
+                       "sensor timeouts", "goal", "run s", "loop s", "Sensor turn ms p50 / p90",
+                       "Actor turn ms p50 / p90", "datagrams", "exit"], rr))
     L.append("\n'loss %': datagrams dropped at random on input (--loss; the capture still sees them). "
-             "'loop s': first to last abstraction datagram.\n")
+             "'loop s': first to last abstraction datagram. 'Sensor turn': from a plan datagram to the next "
+             "abstraction datagram on the wire; 'Actor turn': from an abstraction to the next plan.\n")
     L.append("## Resends and duplicates\n")
     L.append("On the wire: samples of the topic and the distinct steps they carry; the difference is resends "
              "(by the application under the lean protocol, by RTPS repairs under RELIABLE). Beside them the "

@@ -183,6 +183,17 @@ def main():
         rows = [[label, len(v), "%.3f" % statistics.mean(v), "%.3f" % statistics.median(v), "%.3f" % min(v),
                  "%.3f" % max(v)] for label, v in wall_by.items()]
         L.append(md_table(["profile", "runs", "mean s", "median s", "min s", "max s"], rows))
+        turns = [[r["label"], r["framework"].upper(), "%.2f" % r["seconds"], "%.2f" % r["loop_seconds"],
+                  "%.1f / %.1f" % (r["sensor_turn_ms_p50"], r["sensor_turn_ms_p90"]),
+                  "%.1f / %.1f" % (r["actor_turn_ms_p50"], r["actor_turn_ms_p90"])]
+                 for r in runs if r["loss"] == 0 and "sensor_turn_ms_p50" in r]
+        if turns:
+            L.append("\nThe same runs' loops in the captured 0 % loss benchmark (turn = from a plan datagram to the "
+                     "next abstraction datagram, Sensor, or from an abstraction to the next plan, Actor; from the "
+                     "capture's time stamps): the medians show what the protocol costs, the 90th percentiles what "
+                     "the other processes on the host cost.\n")
+            L.append(md_table(["profile", "framework", "run s", "loop s", "Sensor turn ms p50 / p90",
+                               "Actor turn ms p50 / p90"], turns))
         if before in wall_by and after in wall_by:
             pairs = {}
             for w in wall:

@@ -50,7 +50,7 @@
     </participant>
 
     <!-- Data topics: RELIABLE with positive ACKs off (the readers send only negative ACKNACKs,
-         for a gap) and no heartbeat piggy-backed on DATA. -->
+         for a gap); heartbeats piggy-back on DATA (Fast DDS's default) besides the periodic ones. -->
     <data_writer profile_name="mapcomm_abstraction">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
@@ -60,7 +60,6 @@
           <enabled>true</enabled>
           <duration><sec>1</sec></duration>
         </disablePositiveAcks>
-        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
@@ -83,7 +82,6 @@
           <enabled>true</enabled>
           <duration><sec>1</sec></duration>
         </disablePositiveAcks>
-        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
