@@ -332,7 +332,7 @@ class Run:
             if key not in groups:
                 groups[key] = {"datagrams": 0, "samples": 0, "steps": set(), "paper_bits": 0,
                                "program_serialized_bytes": 0, "sensor_serialized_bytes": 0, "loop_bytes": 0,
-                               "parts": OrderedDict((p, 0) for p in PARTS)}
+                               "bye_bytes": 0, "parts": OrderedDict((p, 0) for p in PARTS)}
             return groups[key]
 
         for r in self.records:
@@ -363,7 +363,8 @@ class Run:
             template = self.template_of(rec["abstraction_steps"][0]) if rec["abstraction_steps"] else "bye"
             g = groups[("abstraction", "data", template)]
             g["samples"] += 1
-            if s["info"]["bye"]:
+            if s["info"]["bye"]:  # (a bye can share a datagram with repaired samples: RELIABLE under loss)
+                g["bye_bytes"] += s["cdr"]
                 continue
             g["steps"].add(step)
             a = self.steps.get(step)
@@ -385,11 +386,12 @@ class Run:
         # aggregates: abstraction data over all templates, each class, discovery, total
         def agg(name_traffic, name_kind, pred):
             g = {"datagrams": 0, "samples": 0, "steps": set(), "paper_bits": 0, "program_serialized_bytes": 0,
-                 "sensor_serialized_bytes": 0, "loop_bytes": 0, "parts": OrderedDict((p, 0) for p in PARTS)}
+                 "sensor_serialized_bytes": 0, "loop_bytes": 0, "bye_bytes": 0,
+                 "parts": OrderedDict((p, 0) for p in PARTS)}
             for (traffic, kind, template), x in groups.items():
                 if pred(traffic, kind, template):
                     for key in ("datagrams", "samples", "paper_bits", "program_serialized_bytes",
-                                "sensor_serialized_bytes", "loop_bytes"):
+                                "sensor_serialized_bytes", "loop_bytes", "bye_bytes"):
                         g[key] += x[key]
                     g["steps"] |= x["steps"]
                     for p in PARTS:
@@ -411,6 +413,7 @@ class Run:
             ("paper_bits", g["paper_bits"] if traffic == "abstraction" else ""),
             ("program_serialized_bytes", g["program_serialized_bytes"] if traffic == "abstraction" else ""),
             ("sensor_serialized_bytes", g["sensor_serialized_bytes"] if traffic == "abstraction" else ""),
+            ("bye_serialized_bytes", g["bye_bytes"] if traffic == "abstraction" else ""),
             ("wire_bytes", wire)])
         for p in PARTS:
             row[p] = g["parts"][p]
@@ -530,13 +533,13 @@ def main():
                   f"{captured} bytes captured")
         bad_rows = [r for r in rows if r["wire_bytes"] != sum(r[p] for p in PARTS)]
         run.check("every CSV row: wire_bytes = sum of its parts", not bad_rows, f"{len(bad_rows)} rows differ")
-        ad = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == 0
-              and r["template"] != "bye"]
+        ad = [r for r in rows if r["traffic"] == "abstraction" and r["kind"] == "data"]
         # (the Actor's steps.csv has the sizes of the samples it applied: after a Sensor timeout, fewer)
-        run.check("abstraction rows but the byes: serialized_payload = sensor_steps.csv sizes"
+        run.check("abstraction rows: serialized_payload - byes = sensor_steps.csv sizes"
                   + ("" if run.summary.get("sensor_timeouts") else " = steps.csv sizes"),
-                  all(r["serialized_payload"] == r["sensor_serialized_bytes"] and (
-                      run.summary.get("sensor_timeouts") or r["serialized_payload"] == r["program_serialized_bytes"])
+                  all(r["serialized_payload"] - r["bye_serialized_bytes"] == r["sensor_serialized_bytes"] and (
+                      run.summary.get("sensor_timeouts") or
+                      r["serialized_payload"] - r["bye_serialized_bytes"] == r["program_serialized_bytes"])
                       for r in ad), "")
         run.write_datagrams()
         series = run.step_series()
