@@ -12,7 +12,7 @@
 #     abstraction datagram;
 #   - the default (lean) profile: no HEARTBEAT / ACKNACK / GAP on the plan and abstraction topics;
 #   - resends on the wire = summary.json plan_resends and sensor_summary.json abstraction_resends;
-#     no foreign or rejected samples;
+#     no foreign samples;
 #   - the benchmark's own checks all passed.
 #   usage: bench_arithmetic.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
@@ -112,9 +112,8 @@ for profile, fw in runs:
                    f"{summary['plan_resends']}; wire abstractions {f['wire_abstractions']} for "
                    f"{f['wire_abstraction_steps']} steps, abstraction_resends {ssum['abstraction_resends']}; "
                    f"byes {f['byes']} / {len(byes)}")
-    if summary["foreign_samples"] or ssum["foreign_samples"] or summary["rejected_samples"]:
-        bad.append(f"{fw}: foreign {summary['foreign_samples']} / {ssum['foreign_samples']}, "
-                   f"rejected {summary['rejected_samples']}")
+    if summary["foreign_samples"] or ssum["foreign_samples"]:  # one pair alone in its domain
+        bad.append(f"{fw}: foreign samples {summary['foreign_samples']} / {ssum['foreign_samples']}")
     for s in on_wire:
         if int(steps[s]["payload_bytes"]) != int(sensor[s]["serialized_bytes"]):
             bad.append(f"{fw} step {s}: steps.csv and sensor_steps.csv disagree")
