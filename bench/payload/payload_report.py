@@ -524,6 +524,9 @@ def main():
         run.check("mapcomm-run finished (exit 0: goal reached, 4: step limit)", run.rc in (0, 4), f"exit {run.rc}")
         run.check("the Actor had no Sensor timeout", run.summary.get("sensor_timeouts", 1) == 0,
                   f"sensor_timeouts {run.summary.get('sensor_timeouts')}")
+        run.check("the Actor paired with a Sensor of its seed (summary.json sensor_seed)",
+                  run.summary.get("sensor_seed") is not None and run.summary.get("sensor_seed") == run.summary.get("seed"),
+                  f"seed {run.summary.get('seed')}, sensor_seed {run.summary.get('sensor_seed')}")
         run.analyse()
         rows = run.rows()
         tot = find(rows, traffic="total", kind="all", template="all")
