@@ -11,6 +11,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MAPCOMM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAPCOMM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Instrumented builds (docs/fuzzing.md). Both instrument this project's code only: the system
+# libraries (Fast DDS, OpenCV, yaml-cpp) are linked as installed.
+option(MAPCOMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
+option(MAPCOMM_FUZZ "Build the libFuzzer harnesses of tests/fuzz with ASan + UBSan (clang only; scripts/fuzz)" OFF)
+if(MAPCOMM_FUZZ OR MAPCOMM_SANITIZE)
+  # -fno-sanitize-recover: undefined behaviour stops the program, so a test or a fuzz run fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MAPCOMM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MAPCOMM_FUZZ=ON needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14; "
+                        "the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage feedback for libFuzzer in every library of the project; the harness executables
+  # add the fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -32,6 +50,10 @@ add_subdirectory(tools)
 if(MAPCOMM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MAPCOMM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(MAPCOMM_BUILD_BENCH)
   add_subdirectory(bench)

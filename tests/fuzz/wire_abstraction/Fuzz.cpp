@@ -1,0 +1,20 @@
+// Fuzzes the abstraction sample decoder: CDR -> msg::Abstraction (generated
+// AbstractionPubSubType) -> fromWire (transport/WireCodec.hpp). Checks on an accepted sample: the
+// payload is within kMaxPackedBytes and carried unchanged, and toWire gives back the sample.
+#include "../WireFuzz.hpp"
+#include "mapcommPubSubTypes.h"
+#include "mapcomm/transport/WireCodec.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  mapcomm::msg::Abstraction sample;
+  if (size > (1u << 16) || !mapcomm::fuzz::deserializeSample<mapcomm::msg::AbstractionPubSubType>(data, size, sample))
+    return 0;
+  std::uint32_t session = 0;
+  mapcomm::AbstractionPacket packet;
+  if (mapcomm::transport::fromWire(sample, session, packet)) return 0;  // rejected: fine
+  FUZZ_CHECK(packet.payload.size() <= mapcomm::transport::kMaxPackedBytes);
+  FUZZ_CHECK(session == sample.session() && packet.step == sample.step() && packet.payload == sample.payload());
+  FUZZ_CHECK(mapcomm::transport::toWire(session, packet) == sample);
+  FUZZ_CHECK(mapcomm::transport::serializedSize(sample) == 16 + packet.payload.size());
+  return 0;
+}

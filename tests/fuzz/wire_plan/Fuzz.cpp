@@ -1,0 +1,19 @@
+// Fuzzes the plan sample decoder: CDR -> msg::Plan (generated PlanPubSubType) -> fromWire
+// (transport/WireCodec.hpp). Checks on an accepted sample: the body is within kMaxPackedBytes and
+// carried unchanged, and toWire gives back the sample.
+#include "../WireFuzz.hpp"
+#include "mapcommPubSubTypes.h"
+#include "mapcomm/transport/WireCodec.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  mapcomm::msg::Plan sample;
+  if (size > (1u << 16) || !mapcomm::fuzz::deserializeSample<mapcomm::msg::PlanPubSubType>(data, size, sample)) return 0;
+  std::uint32_t session = 0;
+  mapcomm::PlanFrame frame;
+  if (mapcomm::transport::fromWire(sample, session, frame)) return 0;  // rejected: fine
+  FUZZ_CHECK(frame.body.size() <= mapcomm::transport::kMaxPackedBytes);
+  FUZZ_CHECK(session == sample.session() && frame.step == sample.step() && frame.body == sample.body());
+  FUZZ_CHECK(mapcomm::transport::toWire(session, frame) == sample);
+  FUZZ_CHECK(mapcomm::transport::serializedSize(sample) == 16 + frame.body.size());
+  return 0;
+}
