@@ -1,7 +1,8 @@
 #pragma once
 // The wire harnesses' common half: the fuzz input is a serialized sample as it arrives from DDS
-// (CDR with its 4-byte encapsulation header), deserialized by the PubSubType that fastddsgen
-// generated, exactly as a DataReader would, then handed to transport::fromWire.
+// (CDR with its 4-byte encapsulation header), deserialized by the type support the sessions
+// register (the PubSubType fastddsgen generated, checked: transport/WireTypes.hpp), exactly as a
+// DataReader would, then handed to transport::fromWire.
 #include <cstdint>
 #include <cstring>
 

@@ -1,7 +1,13 @@
 // The DDS wire types carry the core's messages unchanged, with the sizes docs/protocol.md gives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
 #include "mapcomm/transport/WireCodec.hpp"
+#include "mapcomm/transport/WireTypes.hpp"
 
 using namespace mapcomm;
 using namespace mapcomm::transport;
@@ -77,4 +83,52 @@ TEST(WireCodecHello, RoundTripAndChecks) {
   error = fromWire(bad, back);
   ASSERT_TRUE(error.has_value());
   EXPECT_NE(error->find("framework 'AS'"), std::string::npos) << *error;
+}
+
+// Regression (found by tests/fuzz/wire_*): a sample whose encapsulation header names an unknown
+// representation made the generated deserialize() throw Fast CDR's BadParamException, which the
+// DataReader does not catch. The checked types the sessions register refuse it as a value.
+namespace {
+
+template <typename Type, typename Sample>
+bool deserializeBytes(Type& type, const std::vector<std::uint8_t>& bytes, Sample& sample) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  return type.deserialize(&payload, &sample);
+}
+
+// Representation 0x0053 (not CDR_BE 0x0000 / CDR_LE 0x0001 / PL_CDR_*), then 12 bytes of a plan.
+const std::vector<std::uint8_t> kUnknownEncapsulation = {0x00, 0x53, 0x00, 0x00, 1, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0};
+
+}  // namespace
+
+TEST(WireTypes, UnknownEncapsulationIsRefusedNotThrown) {
+  msg::Plan plan;
+  msg::PlanPubSubType generated;
+  EXPECT_THROW(deserializeBytes(generated, kUnknownEncapsulation, plan), eprosima::fastcdr::exception::Exception);
+  PlanType planType;
+  EXPECT_FALSE(deserializeBytes(planType, kUnknownEncapsulation, plan));
+  msg::Abstraction abstraction;
+  AbstractionType abstractionType;
+  EXPECT_FALSE(deserializeBytes(abstractionType, kUnknownEncapsulation, abstraction));
+  msg::Hello hello;
+  HelloType helloType;
+  EXPECT_FALSE(deserializeBytes(helloType, kUnknownEncapsulation, hello));
+}
+
+TEST(WireTypes, CheckedTypesStillReadGoodAndRefuseTruncatedSamples) {
+  PlanFrame frame;
+  frame.step = 9;
+  frame.body = {0xA5, 0x5A};
+  msg::Plan sample = toWire(77, frame);
+  PlanType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  ASSERT_TRUE(type.serialize(&sample, &payload));
+  std::vector<std::uint8_t> bytes(payload.data, payload.data + payload.length);
+  msg::Plan back;
+  ASSERT_TRUE(deserializeBytes(type, bytes, back));
+  EXPECT_EQ(back, sample);
+  bytes.resize(bytes.size() - 1);  // the body's last octet missing
+  EXPECT_FALSE(deserializeBytes(type, bytes, back));
 }

@@ -15,7 +15,7 @@
 #include "DdsSessionImpl.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
-#include "mapcommPubSubTypes.h"
+#include "mapcomm/transport/WireTypes.hpp"
 
 namespace mapcomm::transport {
 
@@ -350,9 +350,10 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
   validateDdsConfig(config);
   // If anything below throws, impl_ (already constructed) is destroyed and deletes what exists.
   impl_->createParticipant(config);
-  impl_->createTopic(Topic::Abstraction, fdds::TypeSupport(new msg::AbstractionPubSubType()));
-  impl_->createTopic(Topic::Plan, fdds::TypeSupport(new msg::PlanPubSubType()));
-  impl_->createTopic(Topic::Hello, fdds::TypeSupport(new msg::HelloPubSubType()));
+  // Checked types: a malformed sample is dropped by the reader, never thrown (WireTypes.hpp).
+  impl_->createTopic(Topic::Abstraction, fdds::TypeSupport(new AbstractionType()));
+  impl_->createTopic(Topic::Plan, fdds::TypeSupport(new PlanType()));
+  impl_->createTopic(Topic::Hello, fdds::TypeSupport(new HelloType()));
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (impl_->publisher == nullptr || impl_->subscriber == nullptr)

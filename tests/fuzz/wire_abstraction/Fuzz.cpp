@@ -1,13 +1,15 @@
-// Fuzzes the abstraction sample decoder: CDR -> msg::Abstraction (generated
-// AbstractionPubSubType) -> fromWire (transport/WireCodec.hpp). Checks on an accepted sample: the
-// payload is within kMaxPackedBytes and carried unchanged, and toWire gives back the sample.
+// Fuzzes the abstraction sample decoder: CDR -> msg::Abstraction (read by
+// transport::AbstractionType, the checked generated PubSubType the sessions register,
+// WireTypes.hpp) -> fromWire (WireCodec.hpp).
+// Checks on an accepted sample: the payload is within kMaxPackedBytes and carried unchanged, and
+// toWire gives back the sample.
 #include "../WireFuzz.hpp"
-#include "mapcommPubSubTypes.h"
 #include "mapcomm/transport/WireCodec.hpp"
+#include "mapcomm/transport/WireTypes.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   mapcomm::msg::Abstraction sample;
-  if (size > (1u << 16) || !mapcomm::fuzz::deserializeSample<mapcomm::msg::AbstractionPubSubType>(data, size, sample))
+  if (size > (1u << 16) || !mapcomm::fuzz::deserializeSample<mapcomm::transport::AbstractionType>(data, size, sample))
     return 0;
   std::uint32_t session = 0;
   mapcomm::AbstractionPacket packet;
