@@ -58,5 +58,18 @@ TEST_F(ScenarioLoaderTest, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("", {"noequals"}).find("key=value"), std::string::npos);
 }
 
+// Regressions found by tests/fuzz/scenario_yaml: both used to escape without naming the file, the
+// second after trying to allocate 16 GB of sensor positions.
+TEST_F(ScenarioLoaderTest, NonScalarKeysAndHugeHorizonsNameTheFile) {
+  const std::string file = (folder_ / "scenario.yaml").string();
+  const std::string sequenceKey = errorOf("? [a, b]\n: 1\n");
+  EXPECT_EQ(sequenceKey.rfind(file + ": a key is not a plain name", 0), 0u) << sequenceKey;
+  const std::string nestedKey = errorOf("prior: {? {x: 1} : 2}\n");
+  EXPECT_NE(nestedKey.find("a key under 'prior' is not a plain name"), std::string::npos) << nestedKey;
+  const std::string horizon = errorOf("", {"sensor.horizon=2147483647"});
+  EXPECT_EQ(horizon.rfind(file + ": sensor.horizon must be <= rows * cols = 1920", 0), 0u) << horizon;
+  EXPECT_NE(errorOf("", {"sensor.horizon=1921"}).find("sensor.horizon must be <="), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mapcomm

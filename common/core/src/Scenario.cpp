@@ -129,6 +129,13 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   const Cell shift = stepOf(p.shiftDirection, "sensor.path.shift_direction", s.sourceFile);
   if (lane.row * shift.row + lane.col * shift.col != 0)
     reject(s, "sensor.path.shift_direction", "must be perpendicular to sensor.path.lane_direction");
+  // The lawnmower path never visits a cell twice (between lanes it only moves on along
+  // shift_direction), so a horizon beyond rows * cols leaves the map. Checked first because the
+  // positions below are computed for the whole horizon (sensor.horizon=2^31-1 asked for 16 GB).
+  const long long cells = static_cast<long long>(grid.rows) * grid.cols;
+  if (s.sensor.horizon > cells)
+    reject(s, "sensor.horizon", "must be <= rows * cols = " + std::to_string(cells) +
+                                    " (a longer lawnmower path leaves the map)");
   const std::vector<Cell> positions = lawnmowerPositions(s.sensor.start, p, s.sensor.horizon);
   for (std::size_t t = 0; t < positions.size(); ++t) {
     if (!grid.contains(positions[t]))

@@ -58,6 +58,11 @@ bool isKeyOrPrefix(const std::string& key) {
 void checkKeys(const YAML::Node& node, const std::string& prefix, const std::string& file) {
   if (!node.IsMap()) return;
   for (const auto& entry : node) {
+    // A sequence or mapping as a key ("? [a, b]") would otherwise escape as yaml-cpp's
+    // conversion error, without the file's name.
+    if (!entry.first.IsScalar())
+      throw std::invalid_argument(file + ": a key " + (prefix.empty() ? "" : "under '" + prefix + "' ") +
+                                  "is not a plain name");
     const std::string key = prefix.empty() ? entry.first.as<std::string>() : prefix + "." + entry.first.as<std::string>();
     if (!isKeyOrPrefix(key)) throw std::invalid_argument(file + ": unknown key '" + key + "'");
     const bool leaf = std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end();
