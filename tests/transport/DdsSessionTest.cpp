@@ -10,8 +10,16 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -20,6 +28,7 @@
 #include "DdsSessionTestAccess.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
+#include "mapcommPubSubTypes.h"
 
 using namespace mapcomm;
 using namespace mapcomm::transport;
@@ -433,4 +442,85 @@ TEST_F(DdsSessionTest, TopicProfilesSetTheQos) {
   EXPECT_TRUE(actor.waitForMatch(sensor.participantKey(), within(kMatchTimeout)));  // plan + hello: defaults
   EXPECT_FALSE(sensor.waitForMatch(actor.participantKey(), within(2s)));           // abstraction: no match
   std::remove(path.c_str());
+}
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Bytes = std::vector<std::uint8_t>;
+
+// A type under the Hello type's name whose samples are raw bytes, published as given: what a
+// misbehaving participant on the domain can send.
+class RawHelloType : public fdds::TopicDataType {
+ public:
+  RawHelloType() {
+    setName(msg::HelloPubSubType().getName());
+    m_typeSize = 1024;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const Bytes& bytes = *static_cast<Bytes*>(data);
+    std::copy(bytes.begin(), bytes.end(), payload->data);
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] { return static_cast<std::uint32_t>(static_cast<Bytes*>(data)->size()); };
+  }
+  void* createData() override { return new Bytes(); }
+  void deleteData(void* data) override { delete static_cast<Bytes*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+Bytes serializedHello(const HelloInfo& info) {
+  msg::Hello sample = toWire(info);
+  msg::HelloPubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  EXPECT_TRUE(type.serialize(&sample, &payload));
+  return Bytes(payload.data, payload.data + payload.length);
+}
+
+}  // namespace
+
+// Regression (found by tests/fuzz/wire_hello): a hello whose CDR encapsulation names an unknown
+// representation threw Fast CDR's BadParamException out of receiveHello (the generated
+// deserialize() lets it through and the reader does not catch it). Now the sample is dropped and
+// the next, valid hello is received.
+TEST_F(DdsSessionTest, MalformedCdrIsDroppedNotThrown) {
+  DdsSession actor(Role::Actor, loopbackConfig());
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* raw = factory->create_participant_with_profile(testDomain(), "mapcomm_participant");
+  ASSERT_NE(raw, nullptr);
+  fdds::TypeSupport type(new RawHelloType());
+  ASSERT_EQ(type.register_type(raw), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  fdds::Topic* topic = raw->create_topic("mapcomm_hello", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Publisher* publisher = raw->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  ASSERT_TRUE(topic != nullptr && publisher != nullptr);
+  fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  fdds::DataWriter* writer = publisher->create_datawriter(topic, qos);
+  ASSERT_NE(writer, nullptr);
+  const auto deadline = std::chrono::steady_clock::now() + kMatchTimeout;
+  fdds::PublicationMatchedStatus matched;
+  while (writer->get_publication_matched_status(matched) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK && matched.current_count < 1 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  ASSERT_GE(matched.current_count, 1) << "the raw writer never matched the actor's hello reader";
+
+  Bytes bad = {0x00, 0x53, 0x00, 0x00, 1, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0};
+  ASSERT_TRUE(writer->write(&bad));
+  Bytes good = serializedHello(hello("sensor"));
+  ASSERT_TRUE(writer->write(&good));
+  HelloInfo got;
+  ParticipantKey from{};
+  ReceiveStatus status;
+  ASSERT_NO_THROW(status = actor.receiveHello(got, from, within(kReceiveTimeout)));
+  EXPECT_EQ(status.code, ReceiveCode::Ok) << status.error;
+  EXPECT_EQ(got, hello("sensor"));
+
+  raw->delete_contained_entities();
+  factory->delete_participant(raw);
 }
