@@ -16,7 +16,7 @@
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
-#include "mapcommPubSubTypes.h"
+#include "mapcomm/transport/WireTypes.hpp"
 
 namespace mapcomm::transport {
 
@@ -353,9 +353,10 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
   validateDdsConfig(config);
   // If anything below throws, impl_ (already constructed) is destroyed and deletes what exists.
   impl_->createParticipant(config);
-  impl_->createTopic(Topic::Abstraction, fdds::TypeSupport(new msg::AbstractionPubSubType()));
-  impl_->createTopic(Topic::Plan, fdds::TypeSupport(new msg::PlanPubSubType()));
-  impl_->createTopic(Topic::Hello, fdds::TypeSupport(new msg::HelloPubSubType()));
+  // Checked types: a malformed sample is dropped by the reader, never thrown (WireTypes.hpp).
+  impl_->createTopic(Topic::Abstraction, fdds::TypeSupport(new AbstractionType()));
+  impl_->createTopic(Topic::Plan, fdds::TypeSupport(new PlanType()));
+  impl_->createTopic(Topic::Hello, fdds::TypeSupport(new HelloType()));
   // A named session gets a partition of its own: its endpoints then match only its pair's, so no
   // other pair's samples even reach it.
   fdds::PublisherQos publisherQos = impl_->participant->get_default_publisher_qos();
