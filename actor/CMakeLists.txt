@@ -1,2 +1,2 @@
 add_executable(mapcomm-actor main.cpp)
-target_link_libraries(mapcomm-actor PRIVATE mapcomm_app mapcomm_transport)
+target_link_libraries(mapcomm-actor PRIVATE mapcomm_app mapcomm_live_view mapcomm_transport)

@@ -10,6 +10,7 @@
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
+#include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -31,6 +32,8 @@ int run(const app::RunOptions& options) {
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
   ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
+  std::unique_ptr<app::LiveView> view;
+  if (options.viewPort) view = std::make_unique<app::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
   const int horizon = scenario.sensor.horizon;
   const auto stepTimeout = duration_cast<milliseconds>(duration<double>(scenario.channel.timeoutSeconds));
 
@@ -99,6 +102,7 @@ int run(const app::RunOptions& options) {
     StepRecord record = actor.endStep();
     record.serializedBytes = serialized;
     output.steps.push_back(record);
+    if (view) view->publish(actor, plan, record);
     if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
     app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));
@@ -114,6 +118,7 @@ int run(const app::RunOptions& options) {
   output.summary.sensorTimeouts = timeouts;
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
+  output.source = {&loaded, options.scenarioFile, options.overrides};
   io::writeRunOutput(options.outDir, grid, output);
   const RunSummary& s = output.summary;
   std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "

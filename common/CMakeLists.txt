@@ -21,6 +21,8 @@ target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 add_library(mapcomm_io
   io/src/MapImage.cpp
   io/src/Results.cpp
+  io/src/RunPicture.cpp
+  io/src/RunReport.cpp
   io/src/ScenarioLoader.cpp
 )
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)

@@ -33,6 +33,7 @@ RUN apt-get update -q \
       libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools \
       libgtest-dev libgmock-dev libbenchmark-dev \
       libgdal-dev coinor-libipopt-dev \
+      libcpp-httplib-dev libgif-dev \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /opt/mapcomm

@@ -25,6 +25,10 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   cli.add_option("--log-level", options.logLevel, "error, warn, info or debug");
   cli.add_option("--handshake-timeout", options.handshakeTimeoutSeconds, "seconds to wait for the peer at start-up");
   cli.add_option("--peer-timeout", options.peerTimeoutSeconds, "Sensor: seconds without a plan before it gives up");
+  if (program == "mapcomm-actor") {
+    cli.add_option("--view", options.viewPort, "serve the live view on http://127.0.0.1:PORT/ (1..65535)");
+    cli.add_option("--view-step-ms", options.viewStepMs, "with --view: each step lasts at least this many ms, to watch (0..10000)");
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,6 +45,11 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (!peers.empty()) options.peers = peers;
   if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
   if (!(options.peerTimeoutSeconds > 0.0)) throw std::invalid_argument("--peer-timeout must be positive");
+  if (program == "mapcomm-actor" && cli.count("--view") && (options.viewPort < 1 || options.viewPort > 65535))
+    throw std::invalid_argument("--view must be a port in 1..65535, got " + std::to_string(options.viewPort));
+  if (options.viewStepMs < 0 || options.viewStepMs > 10000)
+    throw std::invalid_argument("--view-step-ms must be in 0..10000, got " + std::to_string(options.viewStepMs));
+  if (options.viewStepMs > 0 && options.viewPort == 0) throw std::invalid_argument("--view-step-ms needs --view PORT");
   return options;
 }
 

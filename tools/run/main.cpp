@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "ResultsMerge.hpp"
+#include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Scenario.hpp"
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info";
   long long seed = 1;
   double timeoutSeconds = 900;
+  int viewPort = 0, viewStepMs = 0;
   std::vector<std::string> overrides;
   cli.add_option("scenario", scenario, "scenario YAML file")->required();
   cli.add_option("--framework", framework, "u, as or fi");
@@ -90,12 +92,15 @@ int main(int argc, char** argv) {
   cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or the loopback profile)");
   cli.add_option("--timeout", timeoutSeconds, "seconds before both programs are stopped");
   cli.add_option("--log-level", logLevel, "error, warn, info or debug (for both programs)");
+  cli.add_option("--view", viewPort, "the Actor serves the live view on http://127.0.0.1:PORT/ (1..65535)");
+  cli.add_option("--view-step-ms", viewStepMs, "with --view: each step lasts at least this many ms, to watch");
   CLI11_PARSE(cli, argc, argv);
   mapcomm::app::setLog("mapcomm-run", mapcomm::app::LogLevel::Info);
   try {
     const mapcomm::Framework f = mapcomm::parseFramework(framework);
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    if (cli.count("--view")) mapcomm::app::checkViewPortAvailable(viewPort);  // before anything starts
     fs::create_directories(outDir);
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(20 + getpid() % 200);
     std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", std::to_string(seed),
@@ -109,7 +114,10 @@ int main(int argc, char** argv) {
     std::vector<Child> children;
     if (f != mapcomm::Framework::Uninformed)
       children.push_back(spawn("sensor", binDir / "mapcomm-sensor", common, fs::path(outDir) / "sensor.log"));
-    children.push_back(spawn("actor", binDir / "mapcomm-actor", common, fs::path(outDir) / "actor.log"));
+    std::vector<std::string> actorArgs = common;
+    if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
+    if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
     bool timedOut = false;
     while (true) {

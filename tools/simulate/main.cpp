@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     output.finalEstimate = result.finalEstimate;
     output.actorTraversed = result.actorTraversed;
     output.sensorPositions = result.sensorPositions;
+    output.source = {&loaded, scenarioFile, overrides};
     io::writeRunOutput(outDir, loaded.map.shape(), output);
     std::cout << "mapcomm-simulate: " << toString(f) << " seed " << seed << ": " << output.summary.steps << " steps, "
               << (output.summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "

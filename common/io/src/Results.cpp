@@ -1,11 +1,12 @@
 #include "mapcomm/io/Results.hpp"
 
+#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/io/RunReport.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,6 +41,47 @@ std::string estimateCsv(const GridShape& grid, const std::vector<double>& values
 
 }  // namespace
 
+RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output) {
+  const std::string title = runTitle(output.scenarioName, output.summary.framework, output.summary.seed);
+  const int steps = static_cast<int>(output.steps.size());
+  RunScene scene;
+  if (output.source.loaded) {
+    scene = sceneOf(*output.source.loaded, steps, title);
+  } else {
+    scene.grid = grid;
+    scene.totalSteps = steps;
+    scene.title = title;
+    if (!output.steps.empty()) scene.actorStart = output.steps.front().actorPosition;
+  }
+  RunMoment moment;
+  moment.step = steps;
+  moment.estimate = output.finalEstimate;
+  moment.actorPath.push_back(scene.actorStart);
+  for (int cell : output.actorTraversed) moment.actorPath.push_back(grid.cellAt(cell));
+  moment.actor = moment.actorPath.back();
+  moment.goal = output.steps.empty() ? moment.actor : output.steps.back().goal;
+  moment.sensorPath = output.sensorPositions;
+  moment.bits = output.summary.bitsTotal;
+  moment.messages = output.summary.messages;
+  moment.cost = output.summary.accumulatedCost;
+  moment.reachedGoal = output.summary.reachedGoal;
+  return drawRunPicture(scene, moment);
+}
+
+std::string runSourceJson(const RunOutput& output) {
+  const std::filesystem::path scenario(output.source.scenarioFile);
+  nlohmann::json j = {
+      {"format", kRunSourceFormat},
+      {"scenario_file", scenario.empty() ? std::string() : std::filesystem::absolute(scenario).lexically_normal().string()},
+      {"overrides", output.source.overrides},
+      {"framework", output.summary.framework},
+      {"seed", output.summary.seed},
+      {"steps", output.steps.size()},
+  };
+  if (output.source.loaded) j["scenario_hash"] = output.source.loaded->hash;
+  return j.dump(2) + "\n";
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
   {
@@ -73,25 +115,6 @@ std::string summaryJson(const RunOutput& output) {
   return j.dump(2) + "\n";
 }
 
-void writeMapPicture(const std::string& path, const GridShape& grid, const std::vector<double>& values,
-                     const std::vector<int>& actorCells, const std::vector<Cell>& sensorCells) {
-  cv::Mat image(grid.rows, grid.cols, CV_8UC3);
-  for (int r = 0; r < grid.rows; ++r)
-    for (int c = 0; c < grid.cols; ++c) {
-      const auto gray = static_cast<std::uint8_t>(std::lround(255.0 * values[static_cast<std::size_t>(r * grid.cols + c)]));
-      image.at<cv::Vec3b>(r, c) = cv::Vec3b(gray, gray, gray);
-    }
-  for (const Cell& cell : sensorCells)
-    if (grid.contains(cell)) image.at<cv::Vec3b>(cell.row, cell.col) = cv::Vec3b(0, 0, 255);  // red (BGR)
-  for (int j : actorCells) image.at<cv::Vec3b>(j / grid.cols, j % grid.cols) = cv::Vec3b(255, 0, 0);  // blue
-  const int scale = std::max(1, 512 / std::max(grid.rows, grid.cols));
-  cv::Mat scaled;
-  cv::resize(image, scaled, cv::Size(grid.cols * scale, grid.rows * scale), 0, 0, cv::INTER_NEAREST);
-  const std::string temporary = path + ".tmp.png";
-  if (!cv::imwrite(temporary, scaled)) throw std::runtime_error(path + ": cannot write picture");
-  std::filesystem::rename(temporary, path);
-}
-
 void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
@@ -99,7 +122,10 @@ void writeRunOutput(const std::string& folder, const GridShape& grid, const RunO
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "steps.csv").string(), stepsCsv(output.steps));
   writeFileAtomically((dir / "estimate.csv").string(), estimateCsv(grid, output.finalEstimate));
-  writeMapPicture((dir / "final_map.png").string(), grid, output.finalEstimate, output.actorTraversed, output.sensorPositions);
+  const RgbImage finalPicture = finalRunPicture(grid, output);
+  writePng((dir / "final_map.png").string(), finalPicture);
+  writeFileAtomically((dir / "report.html").string(), runReportHtml(output, encodePng(finalPicture)));
+  if (output.source.loaded) writeFileAtomically((dir / kRunSourceFile).string(), runSourceJson(output));
   writeFileAtomically((dir / "summary.json").string(), summaryJson(output));  // last: its presence marks a complete run
 }
 

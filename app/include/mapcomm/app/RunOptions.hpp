@@ -21,6 +21,8 @@ struct RunOptions {
   std::string logLevel = "info";
   double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
   double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
+  int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none
+  int viewStepMs = 0;                     // Actor: --view-step-ms, slowest pace for a watcher; 0: full speed
 };
 
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a

@@ -6,8 +6,19 @@
 #include "mapcomm/core/Agents.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
 
 namespace mapcomm::io {
+
+/// What a run was made from. With it, final_map.png gets the true-map underlay, the markers and
+/// the Sensor's footprint, report.html names the templates, and run.json lets mapcomm-replay
+/// re-simulate the run.
+struct RunSource {
+  const LoadedScenario* loaded = nullptr;  // null: pictures without the true map
+  std::string scenarioFile;                // as given on the command line
+  std::vector<std::string> overrides;      // --set key=value, in order
+};
 
 struct RunOutput {
   RunSummary summary;
@@ -16,19 +27,25 @@ struct RunOutput {
   std::vector<double> finalEstimate;  // projected, row-major
   std::vector<int> actorTraversed;    // linear indices of the cells the Actor entered
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
+  RunSource source;
 };
 
-/// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv and final_map.png.
+/// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv, final_map.png,
+/// report.html and (when output.source.loaded is set) run.json.
 /// Throws std::runtime_error naming the file that could not be written.
 void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output);
 
 /// summary.json only (for a partial run that must still leave a summary).
 std::string summaryJson(const RunOutput& output);
 
-/// Renders an estimate (values in [0, 1], dark = easy) with the Actor's cells blue and the
-/// Sensor's positions red, scaled up to at least 512 pixels. Writes a PNG.
-void writeMapPicture(const std::string& path, const GridShape& grid, const std::vector<double>& values,
-                     const std::vector<int>& actorCells, const std::vector<Cell>& sensorCells);
+/// run.json: what mapcomm-replay needs to re-simulate the run (scenario file, overrides,
+/// framework, seed, scenario hash). `format` names this layout; a replay refuses any other.
+inline constexpr const char* kRunSourceFile = "run.json";
+inline constexpr const char* kRunSourceFormat = "mapcomm-run/1";
+std::string runSourceJson(const RunOutput& output);
+
+/// final_map.png: the final estimate with every layer of io::drawRunPicture.
+RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output);
 
 /// Writes `text` to `path` through a temporary file and a rename.
 void writeFileAtomically(const std::string& path, const std::string& text);

@@ -1,0 +1,255 @@
+#include "mapcomm/app/LiveView.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <httplib.h>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mapcomm/io/RunPicture.hpp"
+
+namespace mapcomm::app {
+namespace {
+
+constexpr const char* kHost = "127.0.0.1";  // never another interface
+
+void checkPortRange(int port) {
+  if (port < 1 || port > 65535)
+    throw std::invalid_argument("--view " + std::to_string(port) + ": the port must be in 1..65535");
+}
+
+std::invalid_argument portInUse(int port, const std::string& why) {
+  return std::invalid_argument("--view " + std::to_string(port) + ": cannot listen on " + kHost + ":" +
+                               std::to_string(port) + " (" + why + "); choose another port");
+}
+
+// The page: the picture and the counters, refreshed from /status.json twice a second. The legend
+// repeats the colours of io::drawRunPicture.
+const char* kPage = R"HTML(<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>mapcomm live view</title>
+<style>
+body{background:#1e2226;color:#e8e8e8;font-family:sans-serif;margin:16px}
+#layout{display:flex;gap:20px;align-items:flex-start}
+#map{image-rendering:pixelated;border:1px solid #555}
+table td{padding:2px 10px 2px 0}
+.counter{font-size:20px;font-weight:bold}
+.sw{display:inline-block;width:18px;height:12px;margin-right:8px;vertical-align:middle}
+#state{color:#aaa;margin-top:10px}
+</style></head><body>
+<h2 id="title">mapcomm live view</h2>
+<div id="layout">
+<img id="map" src="/map.png" alt="the Actor's estimate">
+<div>
+<table>
+<tr><td>step</td><td class="counter" id="step">-</td></tr>
+<tr><td>bits</td><td class="counter" id="bits">-</td></tr>
+<tr><td>messages</td><td class="counter" id="messages">-</td></tr>
+<tr><td>cost C</td><td class="counter" id="cost">-</td></tr>
+<tr><td>template</td><td id="template">-</td></tr>
+<tr><td>Actor at</td><td id="actor">-</td></tr>
+<tr><td>Sensor at</td><td id="sensor">-</td></tr>
+</table>
+<h3>Legend</h3>
+<div><span class="sw" style="background:linear-gradient(90deg,#282828,#c8c8c8)"></span>estimate (dark = easy)</div>
+<div><span class="sw" style="background:#3c506e"></span>true map, not yet known (faded)</div>
+<div><span class="sw" style="background:#2878ff"></span>Actor (rover) and its path</div>
+<div><span class="sw" style="background:#ffd700"></span>Actor's current plan</div>
+<div><span class="sw" style="background:#eb3c3c"></span>Sensor (drone), its path, window and footprint</div>
+<div><span class="sw" style="border:2px solid #28c850;width:10px;height:10px"></span>start</div>
+<div><span class="sw" style="border:2px solid #ff8c00;border-radius:8px;width:10px;height:10px"></span>goal</div>
+<div id="state">connecting</div>
+</div></div>
+<script>
+let shown = -1;
+async function refresh() {
+  try {
+    const response = await fetch('/status.json', {cache: 'no-store'});
+    const s = await response.json();
+    document.getElementById('title').textContent = 'mapcomm live view: ' + s.title;
+    document.getElementById('step').textContent = s.step + ' / ' + s.max_steps;
+    document.getElementById('bits').textContent = s.bits;
+    document.getElementById('messages').textContent = s.messages;
+    document.getElementById('cost').textContent = s.cost.toFixed(3);
+    document.getElementById('template').textContent = s.theta < 0 ? 'none' : s.theta + ' ' + s.template;
+    document.getElementById('actor').textContent = '[' + s.actor.join(', ') + ']';
+    document.getElementById('sensor').textContent = s.sensor ? '[' + s.sensor.join(', ') + ']' : '-';
+    document.getElementById('state').textContent = s.reached_goal ? 'goal reached' : 'running';
+    if (s.step !== shown) {
+      shown = s.step;
+      document.getElementById('map').src = '/map.png?step=' + s.step;
+    }
+  } catch (e) {
+    document.getElementById('state').textContent = 'the run has ended (or the Actor is unreachable)';
+  }
+}
+refresh();
+setInterval(refresh, 500);
+</script>
+</body></html>
+)HTML";
+
+// What the loop hands over for one step (no drawing).
+struct StepUpdate {
+  StepRecord record;
+  Cell actorNow;
+  double accumulatedCost = 0.0;
+};
+
+// What the server sends, drawn from the updates.
+struct RenderedView {
+  std::string png;
+  std::string statusJson;
+};
+
+}  // namespace
+
+struct LiveView::Impl {
+  int port = 0;
+  std::chrono::milliseconds minimumStep{0};
+  std::chrono::steady_clock::time_point lastPublished;  // the loop's only
+  io::RunScene scene;
+  int maxSteps = 0;
+
+  // Written by the loop (publish), read by the server; guarded by `handover`.
+  std::mutex handover;
+  std::vector<StepUpdate> updates;  // since the last drawing
+  std::vector<double> latestEstimate;
+  std::vector<Cell> latestPlan;
+  bool changed = false;
+
+  // The server's side; guarded by `drawing`.
+  std::mutex drawing;
+  io::RunMoment moment;
+  std::shared_ptr<const RenderedView> rendered;
+  std::chrono::steady_clock::time_point lastDrawn{};
+
+  httplib::Server server;
+  std::thread serverThread;
+
+  std::shared_ptr<const RenderedView> current() {
+    std::lock_guard<std::mutex> lock(drawing);
+    const auto now = std::chrono::steady_clock::now();
+    if (rendered && now - lastDrawn < std::chrono::milliseconds(1000 / kMaxRendersPerSecond)) return rendered;
+    std::vector<StepUpdate> taken;
+    {
+      std::lock_guard<std::mutex> take(handover);
+      if (!changed && rendered) return rendered;
+      taken.swap(updates);
+      if (!latestEstimate.empty()) moment.estimate.swap(latestEstimate);
+      latestEstimate.clear();
+      moment.plan = latestPlan;
+      changed = false;
+    }
+    std::vector<Cell> plan = moment.plan;
+    for (const StepUpdate& u : taken) io::advanceMoment(moment, u.record, u.actorNow, plan, u.accumulatedCost);
+    if (taken.empty() && moment.actorPath.empty()) moment.actor = scene.actorStart;
+    auto view = std::make_shared<RenderedView>();
+    const std::vector<std::uint8_t> png = io::encodePng(io::drawRunPicture(scene, moment, {512, false, false, true}));
+    view->png.assign(png.begin(), png.end());
+    nlohmann::json status = {
+        {"title", scene.title},
+        {"step", moment.step},
+        {"max_steps", maxSteps},
+        {"bits", moment.bits},
+        {"messages", moment.messages},
+        {"cost", moment.cost},
+        {"theta", moment.theta},
+        {"template", moment.theta >= 0 && moment.theta < static_cast<int>(scene.templateNames.size())
+                         ? scene.templateNames[static_cast<std::size_t>(moment.theta)]
+                         : std::string()},
+        {"actor", {moment.actor.row, moment.actor.col}},
+        {"goal", {moment.goal.row, moment.goal.col}},
+        {"reached_goal", moment.reachedGoal},
+    };
+    if (moment.sensorSentThisStep && !moment.sensorPath.empty())
+      status["sensor"] = {moment.sensorPath.back().row, moment.sensorPath.back().col};
+    else
+      status["sensor"] = nullptr;
+    view->statusJson = status.dump() + "\n";
+    rendered = view;
+    lastDrawn = now;
+    return rendered;
+  }
+};
+
+void checkViewPortAvailable(int port) {
+  checkPortRange(port);
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) throw portInUse(port, std::strerror(errno));
+  const int yes = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);  // as the server itself binds
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  ::inet_pton(AF_INET, kHost, &address.sin_addr);
+  const bool bound = ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0 && ::listen(fd, 1) == 0;
+  const int error = errno;
+  ::close(fd);
+  if (!bound) throw portInUse(port, std::strerror(error));
+}
+
+LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framework, std::uint64_t seed, int minimumStepMs)
+    : impl_(std::make_unique<Impl>()) {
+  checkPortRange(port);
+  Impl& v = *impl_;
+  v.port = port;
+  v.minimumStep = std::chrono::milliseconds(std::max(0, minimumStepMs));
+  v.lastPublished = std::chrono::steady_clock::now();
+  v.maxSteps = loaded.scenario.maxSteps(loaded.map.shape());
+  v.scene = io::sceneOf(loaded, v.maxSteps, io::runTitle(loaded.scenario.name, toString(framework), seed));
+  v.moment.actor = loaded.scenario.actor.start;
+  v.moment.goal = loaded.scenario.actor.goal;
+  // Two worker threads are plenty for one viewer; the default pool is larger.
+  v.server.new_task_queue = [] { return new httplib::ThreadPool(2); };
+  v.server.Get("/", [](const httplib::Request&, httplib::Response& response) { response.set_content(kPage, "text/html; charset=utf-8"); });
+  v.server.Get("/map.png", [&v](const httplib::Request&, httplib::Response& response) {
+    const auto view = v.current();
+    response.set_header("Cache-Control", "no-store");
+    response.set_content(view->png, "image/png");
+  });
+  v.server.Get("/status.json", [&v](const httplib::Request&, httplib::Response& response) {
+    const auto view = v.current();
+    response.set_header("Cache-Control", "no-store");
+    response.set_content(view->statusJson, "application/json");
+  });
+  if (!v.server.bind_to_port(kHost, port)) throw portInUse(port, "the port is in use or not allowed");
+  v.serverThread = std::thread([&v] { v.server.listen_after_bind(); });
+}
+
+LiveView::~LiveView() {
+  impl_->server.stop();
+  if (impl_->serverThread.joinable()) impl_->serverThread.join();
+}
+
+int LiveView::port() const { return impl_->port; }
+
+void LiveView::publish(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
+  // The one place the view reads the estimate.
+  std::vector<double> estimate = actor.decoder().projectedMean();
+  std::vector<Cell> path = plan.path;
+  // The plan was sent from the position before this step's move; start it where the Actor is.
+  if (path.size() > 1 && path[1] == actor.position()) path.erase(path.begin());
+  {
+    std::lock_guard<std::mutex> lock(impl_->handover);
+    impl_->updates.push_back({record, actor.position(), actor.accumulatedCost()});
+    impl_->latestEstimate.swap(estimate);
+    impl_->latestPlan.swap(path);
+    impl_->changed = true;
+  }
+  if (impl_->minimumStep.count() > 0) {
+    std::this_thread::sleep_until(impl_->lastPublished + impl_->minimumStep);
+    impl_->lastPublished = std::chrono::steady_clock::now();
+  }
+}
+
+}  // namespace mapcomm::app

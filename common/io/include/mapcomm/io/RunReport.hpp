@@ -1,0 +1,18 @@
+#pragma once
+// report.html: one self-contained page per run (no external files): the summary, bits per step,
+// cost per step, the template histogram and the final map (inline PNG, base64).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapcomm/io/Results.hpp"
+
+namespace mapcomm::io {
+
+/// The page's HTML. `finalMapPng` is embedded as a data: URL.
+std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_t>& finalMapPng);
+
+/// Standard base64 (RFC 4648, with padding).
+std::string base64(const std::vector<std::uint8_t>& bytes);
+
+}  // namespace mapcomm::io

@@ -1,0 +1,147 @@
+#include "mapcomm/io/RunReport.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace mapcomm::io {
+namespace {
+
+constexpr int kChartWidth = 720, kChartHeight = 220, kMarginLeft = 64, kMarginBottom = 34, kMarginTop = 26;
+
+std::string escapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double value, int decimals = 3) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+// A chart of one value per step: bars (one per step), y from 0 to the maximum.
+std::string stepChartSvg(const std::string& title, const std::vector<double>& values, const std::string& colour) {
+  const double maximum = std::max(1e-12, values.empty() ? 1.0 : *std::max_element(values.begin(), values.end()));
+  const int plotWidth = kChartWidth - kMarginLeft - 10, plotHeight = kChartHeight - kMarginTop - kMarginBottom;
+  const double barWidth = values.empty() ? 1.0 : static_cast<double>(plotWidth) / static_cast<double>(values.size());
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kChartWidth << "' height='" << kChartHeight << "'>"
+      << "<text x='" << kMarginLeft << "' y='16' font-size='14'>" << escapeHtml(title) << "</text>"
+      << "<line x1='" << kMarginLeft << "' y1='" << kMarginTop + plotHeight << "' x2='" << kMarginLeft + plotWidth << "' y2='"
+      << kMarginTop + plotHeight << "' stroke='#444'/>"
+      << "<line x1='" << kMarginLeft << "' y1='" << kMarginTop << "' x2='" << kMarginLeft << "' y2='" << kMarginTop + plotHeight
+      << "' stroke='#444'/>";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double h = plotHeight * std::max(0.0, values[i]) / maximum;
+    svg << "<rect x='" << number(kMarginLeft + barWidth * static_cast<double>(i), 2) << "' y='" << number(kMarginTop + plotHeight - h, 2)
+        << "' width='" << number(std::max(0.6, barWidth * 0.9), 2) << "' height='" << number(h, 2) << "' fill='" << colour
+        << "'><title>step " << i << ": " << number(values[i], 4) << "</title></rect>";
+  }
+  svg << "<text x='" << kMarginLeft - 6 << "' y='" << kMarginTop + 4 << "' font-size='11' text-anchor='end'>" << number(maximum, 3)
+      << "</text><text x='" << kMarginLeft - 6 << "' y='" << kMarginTop + plotHeight << "' font-size='11' text-anchor='end'>0</text>"
+      << "<text x='" << kMarginLeft << "' y='" << kChartHeight - 8 << "' font-size='11'>step 0</text>"
+      << "<text x='" << kMarginLeft + plotWidth << "' y='" << kChartHeight - 8 << "' font-size='11' text-anchor='end'>step "
+      << (values.empty() ? 0 : values.size() - 1) << "</text></svg>";
+  return svg.str();
+}
+
+std::string templateHistogramSvg(const std::vector<int>& counts, const std::vector<std::string>& names) {
+  const int rowHeight = 20, width = kChartWidth, labelWidth = 330;
+  const int height = kMarginTop + rowHeight * static_cast<int>(counts.size()) + 10;
+  const int maximum = std::max(1, counts.empty() ? 1 : *std::max_element(counts.begin(), counts.end()));
+  std::ostringstream svg;
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "'>"
+      << "<text x='0' y='16' font-size='14'>Templates chosen (abstractions applied per template)</text>";
+  for (std::size_t t = 0; t < counts.size(); ++t) {
+    const int y = kMarginTop + rowHeight * static_cast<int>(t);
+    std::string label = std::to_string(t) + (t < names.size() ? " " + names[t] : "");
+    if (label.size() > 48) label = label.substr(0, 46) + "...";
+    const double w = (width - labelWidth - 50) * static_cast<double>(counts[t]) / maximum;
+    svg << "<text x='0' y='" << y + 14 << "' font-size='12'>" << escapeHtml(label) << "</text>"
+        << "<rect x='" << labelWidth << "' y='" << y + 3 << "' width='" << number(w, 1) << "' height='" << rowHeight - 6
+        << "' fill='#d9534f'/><text x='" << number(labelWidth + w + 6, 1) << "' y='" << y + 14 << "' font-size='12'>"
+        << counts[t] << "</text>";
+  }
+  svg << "</svg>";
+  return svg.str();
+}
+
+}  // namespace
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t a = bytes[i], b = i + 1 < bytes.size() ? bytes[i + 1] : 0, c = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const std::uint32_t triple = (a << 16) | (b << 8) | c;
+    out += alphabet[(triple >> 18) & 63];
+    out += alphabet[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_t>& finalMapPng) {
+  const RunSummary& s = output.summary;
+  std::vector<double> bits, cost;
+  for (const StepRecord& step : output.steps) {
+    bits.push_back(static_cast<double>(step.bits));
+    cost.push_back(step.enteredCost);
+  }
+  std::vector<std::string> names;
+  if (output.source.loaded)
+    for (const CompressionTemplate& t : output.source.loaded->codebook.templates()) names.push_back(t.name);
+  std::vector<int> counts(names.size(), 0);
+  for (const StepRecord& step : output.steps) {
+    if (step.theta < 0) continue;
+    if (static_cast<std::size_t>(step.theta) >= counts.size()) counts.resize(static_cast<std::size_t>(step.theta) + 1, 0);
+    ++counts[static_cast<std::size_t>(step.theta)];
+  }
+  const std::string title = "mapcomm run: " + output.scenarioName + ", " + s.framework + ", seed " + std::to_string(s.seed);
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << escapeHtml(title) << "</title>\n"
+       << "<style>body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse}"
+          "td,th{border:1px solid #ccc;padding:3px 10px;text-align:left}section{margin:22px 0}</style></head><body>\n"
+       << "<h1>" << escapeHtml(title) << "</h1>\n<section><h2>Summary</h2><table>\n";
+  auto row = [&](const std::string& key, const std::string& value) {
+    html << "<tr><th>" << escapeHtml(key) << "</th><td>" << escapeHtml(value) << "</td></tr>\n";
+  };
+  row("scenario", output.scenarioName);
+  if (!output.source.scenarioFile.empty()) row("scenario file", output.source.scenarioFile);
+  for (const std::string& o : output.source.overrides) row("--set", o);
+  row("framework", s.framework);
+  row("seed", std::to_string(s.seed));
+  row("steps", std::to_string(s.steps));
+  row("reached the goal", s.reachedGoal ? "yes" : "no");
+  row("accumulated cost C", number(s.accumulatedCost, 4));
+  row("bits B", std::to_string(s.bitsTotal));
+  row("messages (abstractions applied)", std::to_string(s.messages));
+  row("payload bytes (serialized samples)", std::to_string(s.payloadBytesTotal));
+  row("packed bytes", std::to_string(s.packedBytesTotal));
+  row("rejected samples", std::to_string(s.rejectedSamples));
+  row("sensor timeouts", std::to_string(s.sensorTimeouts));
+  row("decoder ms p50 / p99", number(s.decoderMs.p50) + " / " + number(s.decoderMs.p99));
+  row("planner ms p50 / p99", number(s.plannerMs.p50) + " / " + number(s.plannerMs.p99));
+  html << "</table><p>The encoder runs on the Sensor: its timings are in summary.json once mapcomm-run has merged "
+          "sensor_steps.csv.</p></section>\n"
+       << "<section><h2>Final map</h2><img alt='final map' src='data:image/png;base64," << base64(finalMapPng) << "'></section>\n"
+       << "<section><h2>Bits per step</h2>" << stepChartSvg("bits received per step (n_t)", bits, "#d9534f") << "</section>\n"
+       << "<section><h2>Cost per step</h2>" << stepChartSvg("cost of the cell entered per step (x + a)", cost, "#337ab7")
+       << "</section>\n<section><h2>Template histogram</h2>" << templateHistogramSvg(counts, names) << "</section>\n"
+       << "</body></html>\n";
+  return html.str();
+}
+
+}  // namespace mapcomm::io
