@@ -18,6 +18,7 @@ set(MAPCOMM_SYSTEM_TESTS
   malformed_samples_rejected
   stop_signal_writes_results
   two_namespaces
+  live_view_in_chromium
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}
