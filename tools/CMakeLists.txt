@@ -1,4 +1,4 @@
-foreach(tool run prepare_map simulate decoder_timing)
+foreach(tool run prepare_map simulate decoder_timing replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

@@ -234,11 +234,8 @@ LiveView::~LiveView() {
 int LiveView::port() const { return impl_->port; }
 
 void LiveView::publish(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
-  // The one place the view reads the estimate.
-  std::vector<double> estimate = actor.decoder().projectedMean();
-  std::vector<Cell> path = plan.path;
-  // The plan was sent from the position before this step's move; start it where the Actor is.
-  if (path.size() > 1 && path[1] == actor.position()) path.erase(path.begin());
+  std::vector<double> estimate = io::estimateOf(actor);
+  std::vector<Cell> path = io::planFrom(plan, actor.position());
   {
     std::lock_guard<std::mutex> lock(impl_->handover);
     impl_->updates.push_back({record, actor.position(), actor.accumulatedCost()});

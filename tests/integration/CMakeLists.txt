@@ -19,10 +19,11 @@ set(MAPCOMM_SYSTEM_TESTS
   stop_signal_writes_results
   two_namespaces
   live_view_in_chromium
+  replay_from_run_folder
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS system)
 endforeach()
-add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate)
+add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate mapcomm-replay)

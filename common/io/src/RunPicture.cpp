@@ -229,6 +229,14 @@ void advanceMoment(RunMoment& moment, const StepRecord& record, const Cell& acto
   moment.reachedGoal = actorNow == record.goal;
 }
 
+std::vector<double> estimateOf(ActorAgent& actor) { return actor.decoder().projectedMean(); }
+
+std::vector<Cell> planFrom(const PlanPacket& plan, const Cell& actorNow) {
+  std::vector<Cell> path = plan.path;
+  if (path.size() > 1 && path[1] == actorNow) path.erase(path.begin());
+  return path;
+}
+
 int cellPixels(const GridShape& grid, const PictureOptions& options) {
   const int longest = std::max(1, std::max(grid.rows, grid.cols));
   return std::max(1, (options.minimumMapPixels + longest - 1) / longest);

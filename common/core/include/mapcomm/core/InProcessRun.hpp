@@ -1,6 +1,7 @@
 #pragma once
 // The frameworks' step loop in one process: the same agents and packets as the DDS run.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mapcomm/core/Agents.hpp"
@@ -16,8 +17,14 @@ struct InProcessResult {
   std::vector<Cell> sensorPositions;   // p^S_t for the steps the Sensor sent
 };
 
+/// Called after every step's endStep with the Actor, the plan packet it sent at the start of
+/// the step and the step's record (for example to draw the run, tools/replay). It must not
+/// change the Actor's state other than through reads of its decoder's estimate.
+using StepObserver = std::function<void(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record)>;
+
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
                              Framework framework, std::uint64_t seed,
-                             const DecoderFactory& decoderFactory = kalmanDecoderFactory());
+                             const DecoderFactory& decoderFactory = kalmanDecoderFactory(),
+                             const StepObserver& observer = {});
 
 }  // namespace mapcomm

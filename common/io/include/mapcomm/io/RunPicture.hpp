@@ -76,6 +76,14 @@ std::string runTitle(const std::string& scenarioName, const std::string& framewo
 void advanceMoment(RunMoment& moment, const StepRecord& record, const Cell& actorNow, std::vector<Cell> plan,
                    double accumulatedCost);
 
+/// The estimate the pictures draw: the one place where the views (live view, replay) read the
+/// Actor's estimate, through its decoder's public API.
+std::vector<double> estimateOf(ActorAgent& actor);
+
+/// The plan the Actor sent at the start of a step (from the position before its move), started
+/// where the Actor stands now.
+std::vector<Cell> planFrom(const PlanPacket& plan, const Cell& actorNow);
+
 /// Pixels per cell for a grid under `options`.
 int cellPixels(const GridShape& grid, const PictureOptions& options);
 

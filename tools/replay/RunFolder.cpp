@@ -1,0 +1,95 @@
+#include "RunFolder.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "mapcomm/io/Results.hpp"
+
+namespace mapcomm::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::ifstream openRequired(const fs::path& path, const std::string& writtenBy) {
+  if (!fs::exists(path))
+    throw std::runtime_error(path.string() + " is missing: not a complete run folder (" + writtenBy + ")");
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read");
+  return in;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  return fields;
+}
+
+}  // namespace
+
+RunFolder readRunFolder(const std::string& folder) {
+  const fs::path dir(folder);
+  if (!fs::is_directory(dir)) throw std::runtime_error(folder + ": no such run folder");
+  RunFolder run;
+  run.folder = folder;
+
+  const fs::path sourcePath = dir / io::kRunSourceFile;
+  std::ifstream sourceIn = openRequired(sourcePath, "written by mapcomm-actor, mapcomm-run and mapcomm-simulate of this version");
+  nlohmann::json source;
+  try {
+    source = nlohmann::json::parse(sourceIn);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(sourcePath.string() + ": not valid JSON: " + e.what());
+  }
+  const std::string format = source.value("format", std::string());
+  if (format != io::kRunSourceFormat)
+    throw std::runtime_error(sourcePath.string() + ": format '" + format + "', this mapcomm-replay reads '" +
+                             io::kRunSourceFormat + "' (a run from another version)");
+  try {
+    run.scenarioFile = source.at("scenario_file").get<std::string>();
+    run.overrides = source.at("overrides").get<std::vector<std::string>>();
+    run.framework = source.at("framework").get<std::string>();
+    run.seed = source.at("seed").get<std::uint64_t>();
+    run.scenarioHash = source.at("scenario_hash").get<std::uint64_t>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(sourcePath.string() + ": " + e.what());
+  }
+
+  openRequired(dir / "summary.json", "written last by a finished run");  // its presence marks a complete run
+
+  const fs::path stepsPath = dir / "steps.csv";
+  std::ifstream stepsIn = openRequired(stepsPath, "one row per step");
+  std::string line;
+  std::getline(stepsIn, line);
+  const std::vector<std::string> header = splitCsv(line);
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw std::runtime_error(stepsPath.string() + ": no column '" + name + "' (a run from another version)");
+  };
+  const std::size_t stepColumn = column("step"), rowColumn = column("actor_row"), colColumn = column("actor_col"),
+                    thetaColumn = column("theta");
+  int lineNumber = 1;
+  while (std::getline(stepsIn, line)) {
+    ++lineNumber;
+    if (line.empty()) continue;
+    const std::vector<std::string> f = splitCsv(line);
+    try {
+      RecordedStep step;
+      step.step = std::stoi(f.at(stepColumn));
+      step.actorPosition = Cell{std::stoi(f.at(rowColumn)), std::stoi(f.at(colColumn))};
+      step.theta = std::stoi(f.at(thetaColumn));
+      run.steps.push_back(step);
+    } catch (const std::exception&) {
+      throw std::runtime_error(stepsPath.string() + ":" + std::to_string(lineNumber) + ": not a steps.csv row");
+    }
+  }
+  if (run.steps.empty()) throw std::runtime_error(stepsPath.string() + ": no steps");
+  return run;
+}
+
+}  // namespace mapcomm::tools

@@ -1,0 +1,105 @@
+// mapcomm-replay: animates a finished run. Reads RUN_DIR (run.json, summary.json, steps.csv),
+// re-simulates the run in one process from its scenario, framework and seed (the same agents
+// and packets as the two-process run, so the same steps; checked against steps.csv), and draws
+// the live view's layers with a time bar, one frame every --every steps, into a GIF or an MP4.
+//
+// Exit codes: 0 written, 2 bad input (a missing or foreign file in RUN_DIR, a bad --out).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+
+#include "AnimationWriter.hpp"
+#include "RunFolder.hpp"
+#include "mapcomm/app/DecoderChoice.hpp"
+#include "mapcomm/app/Log.hpp"
+#include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/io/ScenarioLoader.hpp"
+
+using namespace mapcomm;
+
+namespace {
+
+constexpr int kMaxStepsPerFrame = 10;  // the floor: at least one frame per 10 steps
+
+struct ReplaySettings {
+  std::string runDir, out, scenarioOverride;
+  int stepsPerFrame = 2;
+  int framesPerSecond = 15;
+};
+
+int replay(const ReplaySettings& settings) {
+  const auto started = std::chrono::steady_clock::now();
+  const tools::RunFolder run = tools::readRunFolder(settings.runDir);
+  const std::string scenarioFile = settings.scenarioOverride.empty() ? run.scenarioFile : settings.scenarioOverride;
+  const io::LoadedScenario loaded = io::loadScenario(scenarioFile, run.overrides);
+  if (loaded.hash != run.scenarioHash)
+    throw std::runtime_error(settings.runDir + "/run.json: the run was made from another version of " + scenarioFile +
+                             " (its map, templates or keys differ), so a re-simulation would not show that run");
+  const Framework framework = parseFramework(run.framework);
+  const int total = static_cast<int>(run.steps.size());
+  const io::RunScene scene = io::sceneOf(loaded, total, io::runTitle(loaded.scenario.name, run.framework, run.seed));
+  const io::PictureOptions options{512, true, true, true};
+  std::unique_ptr<tools::AnimationWriter> writer = tools::makeAnimationWriter(settings.out, settings.framesPerSecond);
+
+  io::RunMoment moment;
+  moment.actor = loaded.scenario.actor.start;
+  int frames = 0, reported = 0;
+  io::RgbImage last;
+  auto observe = [&](ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
+    if (record.step >= total) return;  // an interrupted run: the re-simulation goes on, the replay stops
+    const tools::RecordedStep& recorded = run.steps[static_cast<std::size_t>(record.step)];
+    if (recorded.step != record.step || recorded.actorPosition != record.actorPosition || recorded.theta != record.theta)
+      throw std::runtime_error(settings.runDir + "/steps.csv: step " + std::to_string(record.step) + " recorded the Actor at " +
+                               toString(recorded.actorPosition) + " with template " + std::to_string(recorded.theta) +
+                               ", the re-simulation at " + toString(record.actorPosition) + " with " + std::to_string(record.theta) +
+                               ": the run was made by another version of mapcomm");
+    io::advanceMoment(moment, record, actor.position(), io::planFrom(plan, actor.position()), actor.accumulatedCost());
+    const bool lastStep = record.step == total - 1;
+    if (record.step % settings.stepsPerFrame == 0 || lastStep) {
+      moment.estimate = io::estimateOf(actor);
+      last = io::drawRunPicture(scene, moment, options);
+      writer->addFrame(last);
+      ++frames;
+    }
+    const int percent = 100 * (record.step + 1) / total;
+    if (percent >= reported + 10 || lastStep) {
+      reported = percent - percent % 10;
+      std::cout << "mapcomm-replay: step " << record.step + 1 << "/" << total << ", " << frames << " frames (" << percent << "%)"
+                << std::endl;
+    }
+  };
+  const InProcessResult result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, framework, run.seed,
+                                              app::decoderFactoryFor(loaded.scenario), observe);
+  if (static_cast<int>(result.steps.size()) < total)
+    throw std::runtime_error(settings.runDir + "/steps.csv: " + std::to_string(total) + " steps recorded, the re-simulation took " +
+                             std::to_string(result.steps.size()) + ": the run was made by another version of mapcomm");
+  for (int i = 0; i < settings.framesPerSecond; ++i) writer->addFrame(last);  // hold the end for a second
+  writer->finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::cout << "mapcomm-replay: wrote " << settings.out << ": " << frames << " frames (one every " << settings.stepsPerFrame
+            << " steps) of " << total << " steps, " << last.width << "x" << last.height << ", in " << seconds << " s" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"mapcomm-replay: animate a finished run (GIF or MP4) from its result folder"};
+  ReplaySettings settings;
+  cli.add_option("RUN_DIR", settings.runDir, "a run's --out folder (run.json, summary.json, steps.csv)")->required();
+  cli.add_option("--out", settings.out, "FILE.gif or FILE.mp4")->required();
+  cli.add_option("--every", settings.stepsPerFrame, "steps per frame, 1..10");
+  cli.add_option("--fps", settings.framesPerSecond, "frames per second, 1..50");
+  cli.add_option("--scenario", settings.scenarioOverride, "the scenario file, if it has moved since the run (default: run.json's)");
+  CLI11_PARSE(cli, argc, argv);
+  app::setLog("mapcomm-replay", app::LogLevel::Info);
+  try {
+    if (settings.stepsPerFrame < 1 || settings.stepsPerFrame > kMaxStepsPerFrame)
+      throw std::invalid_argument("--every must be in 1.." + std::to_string(kMaxStepsPerFrame) + ", got " + std::to_string(settings.stepsPerFrame));
+    return replay(settings);
+  } catch (const std::exception& e) {
+    app::logError(e.what());
+    return 2;
+  }
+}
