@@ -122,5 +122,26 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   EXPECT_NE(rejection->reason.find("out of range"), std::string::npos);
 }
 
+TEST_F(InProcessRunTest, TheObserverSeesEveryStepInOrderWithItsPlan) {
+  std::vector<StepRecord> seen;
+  std::size_t plansFromTheActorsPosition = 0;
+  const InProcessResult result = runInProcess(
+      loaded_->scenario, loaded_->map, loaded_->codebook, Framework::AbstractionSelection, 5, kalmanDecoderFactory(),
+      [&](ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
+        EXPECT_EQ(plan.step, static_cast<std::uint32_t>(record.step));
+        if (plan.actorPosition == record.actorPosition) ++plansFromTheActorsPosition;
+        EXPECT_EQ(actor.step(), record.step + 1);
+        seen.push_back(record);
+      });
+  ASSERT_EQ(seen.size(), result.steps.size());
+  EXPECT_EQ(plansFromTheActorsPosition, seen.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].step, result.steps[i].step);
+    EXPECT_EQ(seen[i].actorPosition, result.steps[i].actorPosition);
+  }
+  const InProcessResult unobserved = run(Framework::AbstractionSelection, 5);
+  EXPECT_EQ(unobserved.summary.steps, result.summary.steps) << "observing does not change the run";
+}
+
 }  // namespace
 }  // namespace mapcomm
