@@ -78,7 +78,14 @@ std::string runSourceJson(const RunOutput& output) {
       {"seed", output.summary.seed},
       {"steps", output.steps.size()},
   };
-  if (output.source.loaded) j["scenario_hash"] = output.source.loaded->hash;
+  if (output.source.loaded) {
+    const Scenario& scenario = output.source.loaded->scenario;
+    j["scenario_hash"] = output.source.loaded->hash;
+    // For pictures drawn outside C++ (scripts/report's Fig. 4): what the result files lack.
+    j["map_file"] = scenario.mapFile;
+    j["prior_mean"] = scenario.priorMean;
+    j["sensor_window"] = {scenario.sensor.window.rows, scenario.sensor.window.cols};
+  }
   return j.dump(2) + "\n";
 }
 
