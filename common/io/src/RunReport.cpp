@@ -47,7 +47,7 @@ std::string stepChartSvg(const std::string& title, const std::vector<double>& va
         << "' width='" << number(std::max(0.6, barWidth * 0.9), 2) << "' height='" << number(h, 2) << "' fill='" << colour
         << "'><title>step " << i << ": " << number(values[i], 4) << "</title></rect>";
   }
-  svg << "<text x='" << kMarginLeft - 6 << "' y='" << kMarginTop + 4 << "' font-size='11' text-anchor='end'>" << number(maximum, 3)
+  svg << "<text x='" << kMarginLeft - 6 << "' y='" << kMarginTop + 4 << "' font-size='11' text-anchor='end'>" << number(maximum, maximum >= 100 ? 0 : 3)
       << "</text><text x='" << kMarginLeft - 6 << "' y='" << kMarginTop + plotHeight << "' font-size='11' text-anchor='end'>0</text>"
       << "<text x='" << kMarginLeft << "' y='" << kChartHeight - 8 << "' font-size='11'>step 0</text>"
       << "<text x='" << kMarginLeft + plotWidth << "' y='" << kChartHeight - 8 << "' font-size='11' text-anchor='end'>step "
