@@ -9,7 +9,7 @@ target_link_libraries(mapcomm_core_tests PRIVATE mapcomm_core mapcomm_io GTest::
 target_compile_definitions(mapcomm_core_tests PRIVATE MAPCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mapcomm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-foreach(suite transport prepare_map integration qp payload docker)
+foreach(suite transport app prepare_map integration qp payload docker)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

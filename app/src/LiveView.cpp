@@ -222,8 +222,17 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
     response.set_header("Cache-Control", "no-store");
     response.set_content(view->statusJson, "application/json");
   });
+  // httplib's default is SO_REUSEPORT, which would let two views share a port and split its
+  // requests between them; SO_REUSEADDR alone makes a port in use an error.
+  v.server.set_socket_options([](socket_t sock) {
+    const int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   if (!v.server.bind_to_port(kHost, port)) throw portInUse(port, "the port is in use or not allowed");
   v.serverThread = std::thread([&v] { v.server.listen_after_bind(); });
+  // Server::stop() does nothing before the accept loop runs, so the destructor could wait for
+  // ever on a view that ends as soon as it starts: return only once the loop is up.
+  while (!v.server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 LiveView::~LiveView() {

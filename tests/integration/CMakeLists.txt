@@ -26,4 +26,6 @@ foreach(name ${MAPCOMM_SYSTEM_TESTS})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS system)
 endforeach()
+# Chromium is heavy: alone, it does not starve the other system tests' timing-sensitive starts.
+set_tests_properties(system.live_view_in_chromium PROPERTIES RUN_SERIAL TRUE)
 add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate mapcomm-replay)
