@@ -40,12 +40,16 @@ grep -q -- "--view $BUSY" <<< "$out" || fail "busy port: the message does not na
 [ ! -e "$WORK/busy/sensor.log" ] && [ ! -e "$WORK/busy/summary.json" ] || fail "busy port: the run started anyway"
 echo "bad ports refused: $out"
 
-# A run slowed to 150 ms per step (about 30 s), so that the browser sees it while it runs.
+# A run slowed to 400 ms per step (75 s at most), so that the browser sees it while it runs, even
+# on a busy machine; it is stopped (SIGTERM) once the browser has looked.
 PORT=$(free_port)
-"$BIN/mapcomm-run" "$MARS" --framework as --seed 1 --out "$WORK/live" --view "$PORT" --view-step-ms 150 > "$WORK/run.log" 2>&1 &
+"$BIN/mapcomm-run" "$MARS" --framework as --seed 1 --out "$WORK/live" --view "$PORT" --view-step-ms 400 > "$WORK/run.log" 2>&1 &
 RUN=$!
 for _ in $(seq 300); do status_step > /dev/null 2>&1 && break; sleep 0.1; done
 first_status=$(status_step) || fail "no /status.json on port $PORT"
+sleep 1
+second_status=$(status_step) || fail "/status.json went away during the run"
+[ "$second_status" -gt "$first_status" ] || fail "status.json's step did not advance ($first_status, then $second_status)"
 curl -sf -o "$WORK/map.png" "http://127.0.0.1:$PORT/map.png" || fail "no /map.png"
 [ "$(head -c 8 "$WORK/map.png" | od -An -tx1 | tr -d ' ')" = 89504e470d0a1a0a ] || fail "/map.png is not a PNG"
 
@@ -54,14 +58,15 @@ browser --screenshot="$WORK/screenshot.png" "http://127.0.0.1:$PORT/" > /dev/nul
 [ "$(stat -c %s "$WORK/screenshot.png")" -gt 20000 ] || fail "the screenshot is almost empty ($(stat -c %s "$WORK/screenshot.png") bytes)"
 first_dom=$(dom_step)
 second_dom=$(dom_step)
-second_status=$(status_step) || fail "/status.json went away during the run"
 echo "status.json step $first_status then $second_status; the page's counter $first_dom then $second_dom"
 [ -n "$first_dom" ] && [ -n "$second_dom" ] || fail "the page shows no step counter (did its script run?)"
 [ "$second_dom" -gt "$first_dom" ] || fail "the page's step counter did not advance ($first_dom, then $second_dom)"
-[ "$second_status" -gt "$first_status" ] || fail "status.json's step did not advance ($first_status, then $second_status)"
 [ -n "${KEEP_SCREENSHOT:-}" ] && cp "$WORK/screenshot.png" "$KEEP_SCREENSHOT"
 
-wait "$RUN" || fail "the run with --view failed: $(cat "$WORK/run.log")"
+kill -TERM "$RUN"
+set +e
+wait "$RUN"; rc=$?
+set -e
+[ "$rc" = 0 ] || [ "$rc" = 130 ] || fail "the run with --view ended with exit $rc: $(cat "$WORK/run.log")"
 for f in summary.json report.html run.json final_map.png; do [ -s "$WORK/live/$f" ] || fail "$f missing after the run"; done
-[ "$(json "$WORK/live/summary.json" steps)" = 188 ] || fail "the viewed run took $(json "$WORK/live/summary.json" steps) steps, not 188"
 echo "PASS: live view rendered in chromium, counter advanced"

@@ -53,7 +53,8 @@ int replay(const ReplaySettings& settings) {
       throw std::runtime_error(settings.runDir + "/steps.csv: step " + std::to_string(record.step) + " recorded the Actor at " +
                                toString(recorded.actorPosition) + " with template " + std::to_string(recorded.theta) +
                                ", the re-simulation at " + toString(record.actorPosition) + " with " + std::to_string(record.theta) +
-                               ": the run was made by another version of mapcomm");
+                               ": the re-simulation does not reproduce this run (made by another version of mapcomm, "
+                               "or its Sensor fell silent or had samples rejected)");
     io::advanceMoment(moment, record, actor.position(), io::planFrom(plan, actor.position()), actor.accumulatedCost());
     const bool lastStep = record.step == total - 1;
     if (record.step % settings.stepsPerFrame == 0 || lastStep) {
@@ -73,7 +74,7 @@ int replay(const ReplaySettings& settings) {
                                               app::decoderFactoryFor(loaded.scenario), observe);
   if (static_cast<int>(result.steps.size()) < total)
     throw std::runtime_error(settings.runDir + "/steps.csv: " + std::to_string(total) + " steps recorded, the re-simulation took " +
-                             std::to_string(result.steps.size()) + ": the run was made by another version of mapcomm");
+                             std::to_string(result.steps.size()) + ": the re-simulation does not reproduce this run (made by another version of mapcomm)");
   for (int i = 0; i < settings.framesPerSecond; ++i) writer->addFrame(last);  // hold the end for a second
   writer->finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
