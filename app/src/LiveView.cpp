@@ -105,12 +105,6 @@ struct StepUpdate {
   double accumulatedCost = 0.0;
 };
 
-// What the server sends, drawn from the updates.
-struct RenderedView {
-  std::string png;
-  std::string statusJson;
-};
-
 }  // namespace
 
 struct LiveView::Impl {
@@ -130,32 +124,33 @@ struct LiveView::Impl {
   // The server's side; guarded by `drawing`.
   std::mutex drawing;
   io::RunMoment moment;
-  std::shared_ptr<const RenderedView> rendered;
+  std::string png;             // the last picture drawn
+  bool pictureStale = true;    // the moment has changed since
   std::chrono::steady_clock::time_point lastDrawn{};
 
   httplib::Server server;
   std::thread serverThread;
 
-  std::shared_ptr<const RenderedView> current() {
-    std::lock_guard<std::mutex> lock(drawing);
-    const auto now = std::chrono::steady_clock::now();
-    if (rendered && now - lastDrawn < std::chrono::milliseconds(1000 / kMaxRendersPerSecond)) return rendered;
+  // Folds the loop's updates into `moment` (cheap: no drawing). Caller holds `drawing`.
+  void takeUpdates() {
     std::vector<StepUpdate> taken;
     {
       std::lock_guard<std::mutex> take(handover);
-      if (!changed && rendered) return rendered;
+      if (!changed) return;
       taken.swap(updates);
       if (!latestEstimate.empty()) moment.estimate.swap(latestEstimate);
       latestEstimate.clear();
       moment.plan = latestPlan;
       changed = false;
     }
-    std::vector<Cell> plan = moment.plan;
+    const std::vector<Cell> plan = moment.plan;
     for (const StepUpdate& u : taken) io::advanceMoment(moment, u.record, u.actorNow, plan, u.accumulatedCost);
-    if (taken.empty() && moment.actorPath.empty()) moment.actor = scene.actorStart;
-    auto view = std::make_shared<RenderedView>();
-    const std::vector<std::uint8_t> png = io::encodePng(io::drawRunPicture(scene, moment, {512, false, false, true}));
-    view->png.assign(png.begin(), png.end());
+    pictureStale = true;
+  }
+
+  std::string statusJson() {
+    std::lock_guard<std::mutex> lock(drawing);
+    takeUpdates();
     nlohmann::json status = {
         {"title", scene.title},
         {"step", moment.step},
@@ -175,10 +170,22 @@ struct LiveView::Impl {
       status["sensor"] = {moment.sensorPath.back().row, moment.sensorPath.back().col};
     else
       status["sensor"] = nullptr;
-    view->statusJson = status.dump() + "\n";
-    rendered = view;
-    lastDrawn = now;
-    return rendered;
+    return status.dump() + "\n";
+  }
+
+  // The picture, redrawn at most kMaxRendersPerSecond times a second and only if the run moved.
+  std::string picture() {
+    std::lock_guard<std::mutex> lock(drawing);
+    takeUpdates();
+    const auto now = std::chrono::steady_clock::now();
+    const bool mayDraw = now - lastDrawn >= std::chrono::milliseconds(1000 / kMaxRendersPerSecond);
+    if (png.empty() || (pictureStale && mayDraw)) {
+      const std::vector<std::uint8_t> bytes = io::encodePng(io::drawRunPicture(scene, moment, {512, false, false, true}));
+      png.assign(bytes.begin(), bytes.end());
+      pictureStale = false;
+      lastDrawn = now;
+    }
+    return png;
   }
 };
 
@@ -213,14 +220,12 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
   v.server.new_task_queue = [] { return new httplib::ThreadPool(2); };
   v.server.Get("/", [](const httplib::Request&, httplib::Response& response) { response.set_content(kPage, "text/html; charset=utf-8"); });
   v.server.Get("/map.png", [&v](const httplib::Request&, httplib::Response& response) {
-    const auto view = v.current();
     response.set_header("Cache-Control", "no-store");
-    response.set_content(view->png, "image/png");
+    response.set_content(v.picture(), "image/png");
   });
   v.server.Get("/status.json", [&v](const httplib::Request&, httplib::Response& response) {
-    const auto view = v.current();
     response.set_header("Cache-Control", "no-store");
-    response.set_content(view->statusJson, "application/json");
+    response.set_content(v.statusJson(), "application/json");
   });
   // httplib's default is SO_REUSEPORT, which would let two views share a port and split its
   // requests between them; SO_REUSEADDR alone makes a port in use an error.

@@ -66,13 +66,24 @@ void drawMapLayer(cv::Mat& map, const RunScene& scene, const RunMoment& moment) 
   }
 }
 
-void drawFootprint(cv::Mat& image, const RunScene& scene, const RunMoment& moment, int s) {
+// At cell resolution, before scaling: every window the Sensor sent, tinted once.
+void drawFootprint(cv::Mat& small, const RunScene& scene, const RunMoment& moment) {
   if (scene.sensorWindow.rows <= 0 || moment.sensorPath.empty()) return;
-  cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
-  for (const Cell& c : moment.sensorPath) cv::rectangle(mask, windowRect(c, scene.sensorWindow, s), cv::Scalar(255), cv::FILLED);
-  cv::Mat tinted;
-  cv::addWeighted(image, 1.0 - kFootprintAlpha, cv::Mat(image.size(), image.type(), kSensorColour), kFootprintAlpha, 0.0, tinted);
-  tinted.copyTo(image, mask);
+  const GridShape& g = scene.grid;
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(g.cellCount()), 0);
+  const int halfRows = scene.sensorWindow.rows / 2, halfCols = scene.sensorWindow.cols / 2;
+  for (const Cell& centre : moment.sensorPath)
+    for (int r = std::max(0, centre.row - halfRows); r <= std::min(g.rows - 1, centre.row + halfRows); ++r)
+      for (int c = std::max(0, centre.col - halfCols); c <= std::min(g.cols - 1, centre.col + halfCols); ++c)
+        covered[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c)] = 1;
+  for (int r = 0; r < g.rows; ++r) {
+    auto* row = small.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < g.cols; ++c) {
+      if (!covered[static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c)]) continue;
+      for (int k = 0; k < 3; ++k)
+        row[c][k] = cv::saturate_cast<std::uint8_t>((1 - kFootprintAlpha) * row[c][k] + kFootprintAlpha * kSensorColour[k]);
+    }
+  }
 }
 
 void drawScaleBar(cv::Mat& image, const GridShape& grid, int s) {
@@ -252,9 +263,9 @@ RgbImage drawRunPicture(const RunScene& scene, const RunMoment& moment, const Pi
   const int s = cellPixels(g, options);
   cv::Mat small(g.rows, g.cols, CV_8UC3);
   drawMapLayer(small, scene, moment);
+  if (options.footprint) drawFootprint(small, scene, moment);
   cv::Mat map;
   cv::resize(small, map, cv::Size(g.cols * s, g.rows * s), 0, 0, cv::INTER_NEAREST);
-  if (options.footprint) drawFootprint(map, scene, moment, s);
   const int pathWidth = std::max(1, s / 2 + 1);
   if (!moment.sensorPath.empty()) {
     drawPath(map, moment.sensorPath, s, kSensorColour, 1);
