@@ -17,7 +17,7 @@ endif()
 # The live view of mapcomm-actor --view (cpp-httplib, Debian's libcpp-httplib-dev): apart from
 # mapcomm_app so that only the programs that serve it link an HTTP library.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)  # GLOBAL: the tests and benches use it too
 add_library(mapcomm_live_view src/LiveView.cpp)
 target_include_directories(mapcomm_live_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mapcomm_live_view PUBLIC mapcomm_core mapcomm_io PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)

@@ -2,7 +2,9 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -31,6 +33,15 @@ void checkPortRange(int port) {
 std::invalid_argument portInUse(int port, const std::string& why) {
   return std::invalid_argument("--view " + std::to_string(port) + ": cannot listen on " + kHost + ":" +
                                std::to_string(port) + " (" + why + "); choose another port");
+}
+
+// The server's threads draw and encode pictures: at nice +10 they yield the cores to the
+// control loop and to the Sensor (on Linux, nice applies per thread). Once per thread.
+void yieldToTheControlLoop() {
+  thread_local bool lowered = false;
+  if (lowered) return;
+  lowered = true;
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
 }
 
 // The page: the picture and the counters, refreshed from /status.json twice a second. The legend
@@ -70,7 +81,7 @@ table td{padding:2px 10px 2px 0}
 <div id="state">connecting</div>
 </div></div>
 <script>
-let shown = -1;
+let shown = -1, pictureAsked = 0;
 async function refresh() {
   try {
     const response = await fetch('/status.json', {cache: 'no-store'});
@@ -84,8 +95,10 @@ async function refresh() {
     document.getElementById('actor').textContent = '[' + s.actor.join(', ') + ']';
     document.getElementById('sensor').textContent = s.sensor ? '[' + s.sensor.join(', ') + ']' : '-';
     document.getElementById('state').textContent = s.reached_goal ? 'goal reached' : 'running';
-    if (s.step !== shown) {
+    // The server redraws the picture at most once a second: ask no more often.
+    if (s.step !== shown && Date.now() - pictureAsked >= 1000) {
       shown = s.step;
+      pictureAsked = Date.now();
       document.getElementById('map').src = '/map.png?step=' + s.step;
     }
   } catch (e) {
@@ -220,10 +233,12 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
   v.server.new_task_queue = [] { return new httplib::ThreadPool(2); };
   v.server.Get("/", [](const httplib::Request&, httplib::Response& response) { response.set_content(kPage, "text/html; charset=utf-8"); });
   v.server.Get("/map.png", [&v](const httplib::Request&, httplib::Response& response) {
+    yieldToTheControlLoop();
     response.set_header("Cache-Control", "no-store");
     response.set_content(v.picture(), "image/png");
   });
   v.server.Get("/status.json", [&v](const httplib::Request&, httplib::Response& response) {
+    yieldToTheControlLoop();
     response.set_header("Cache-Control", "no-store");
     response.set_content(v.statusJson(), "application/json");
   });

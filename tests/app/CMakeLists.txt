@@ -1,6 +1,4 @@
 # The live view's HTTP server (cpp-httplib), on 127.0.0.1.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(mapcomm_app_tests LiveViewTest.cpp)
 target_include_directories(mapcomm_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(mapcomm_app_tests PRIVATE MAPCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

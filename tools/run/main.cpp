@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
     const mapcomm::Framework f = mapcomm::parseFramework(framework);
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    if (viewStepMs != 0 && !cli.count("--view")) throw std::invalid_argument("--view-step-ms needs --view PORT");
     if (cli.count("--view")) mapcomm::app::checkViewPortAvailable(viewPort);  // before anything starts
     fs::create_directories(outDir);
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(20 + getpid() % 200);

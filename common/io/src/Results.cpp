@@ -129,9 +129,9 @@ void writeRunOutput(const std::string& folder, const GridShape& grid, const RunO
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "steps.csv").string(), stepsCsv(output.steps));
   writeFileAtomically((dir / "estimate.csv").string(), estimateCsv(grid, output.finalEstimate));
-  const RgbImage finalPicture = finalRunPicture(grid, output);
-  writePng((dir / "final_map.png").string(), finalPicture);
-  writeFileAtomically((dir / "report.html").string(), runReportHtml(output, encodePng(finalPicture)));
+  const std::vector<std::uint8_t> finalPng = encodePng(finalRunPicture(grid, output));
+  writeFileAtomically((dir / "final_map.png").string(), std::string(finalPng.begin(), finalPng.end()));
+  writeFileAtomically((dir / "report.html").string(), runReportHtml(output, finalPng));
   if (output.source.loaded) writeFileAtomically((dir / kRunSourceFile).string(), runSourceJson(output));
   writeFileAtomically((dir / "summary.json").string(), summaryJson(output));  // last: its presence marks a complete run
 }

@@ -8,8 +8,8 @@
 //
 // The control loop only calls publish() once per step: it copies the estimate and the step's
 // record into a slot under a mutex (no drawing, no encoding). The picture is drawn on the
-// server's threads when a client asks for /map.png, at most kMaxRendersPerSecond times a
-// second; /status.json draws nothing; with nobody watching nothing is drawn.
+// server's threads (at nice +10) when a client asks for /map.png, at most kMaxRendersPerSecond
+// times a second; /status.json draws nothing; with nobody watching nothing is drawn.
 #include <cstdint>
 #include <memory>
 
@@ -24,7 +24,7 @@ void checkViewPortAvailable(int port);
 
 class LiveView {
  public:
-  static constexpr int kMaxRendersPerSecond = 2;
+  static constexpr int kMaxRendersPerSecond = 1;
 
   /// Starts serving on 127.0.0.1:port. Throws std::invalid_argument naming --view if the port is
   /// out of range or in use. `loaded` must outlive the view. `minimumStepMs` > 0 makes publish()
