@@ -7,6 +7,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -143,6 +144,7 @@ struct LiveView::Impl {
 
   httplib::Server server;
   std::thread serverThread;
+  std::atomic<bool> serverEnded{false};
 
   // Folds the loop's updates into `moment` (cheap: no drawing). Caller holds `drawing`.
   void takeUpdates() {
@@ -249,10 +251,13 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
   if (!v.server.bind_to_port(kHost, port)) throw portInUse(port, "the port is in use or not allowed");
-  v.serverThread = std::thread([&v] { v.server.listen_after_bind(); });
+  v.serverThread = std::thread([&v] {
+    v.server.listen_after_bind();
+    v.serverEnded = true;
+  });
   // Server::stop() does nothing before the accept loop runs, so the destructor could wait for
-  // ever on a view that ends as soon as it starts: return only once the loop is up.
-  while (!v.server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // ever on a view that ends as soon as it starts: return only once the loop is up (or over).
+  while (!v.server.is_running() && !v.serverEnded) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 LiveView::~LiveView() {
