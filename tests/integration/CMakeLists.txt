@@ -20,10 +20,14 @@ set(MAPCOMM_SYSTEM_TESTS
   two_namespaces
   loss_same_result
   concurrent_pairs
+  live_view_in_chromium
+  replay_from_run_folder
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS system)
 endforeach()
-add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate)
+# Chromium is heavy: alone, it does not starve the other system tests' timing-sensitive starts.
+set_tests_properties(system.live_view_in_chromium PROPERTIES RUN_SERIAL TRUE)
+add_dependencies(mapcomm-fake-sensor mapcomm-actor mapcomm-sensor mapcomm-run mapcomm-simulate mapcomm-replay)

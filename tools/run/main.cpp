@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "ResultsMerge.hpp"
+#include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Scenario.hpp"
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
   int waitForReaders = 1;
   long long seed = 1;
   double timeoutSeconds = 900;
+  int viewPort = 0, viewStepMs = 0;
   std::vector<std::string> overrides;
   cli.add_option("scenario", scenario, "scenario YAML file")->required();
   cli.add_option("--framework", framework, "u, as or fi");
@@ -117,12 +119,16 @@ int main(int argc, char** argv) {
                  "domain never pair across)");
   cli.add_option("--wait-for-readers", waitForReaders,
                  "each data writer waits for N readers before the first step: the peer plus N-1 monitors");
+  cli.add_option("--view", viewPort, "the Actor serves the live view on http://127.0.0.1:PORT/ (1..65535)");
+  cli.add_option("--view-step-ms", viewStepMs, "with --view: each step lasts at least this many ms, to watch");
   CLI11_PARSE(cli, argc, argv);
   mapcomm::app::setLog("mapcomm-run", mapcomm::app::LogLevel::Info);
   try {
     const mapcomm::Framework f = mapcomm::parseFramework(framework);
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    if (viewStepMs != 0 && !cli.count("--view")) throw std::invalid_argument("--view-step-ms needs --view PORT");
+    if (cli.count("--view")) mapcomm::app::checkViewPortAvailable(viewPort);  // before anything starts
     fs::create_directories(outDir);
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(claimFreeDomain());
     std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", std::to_string(seed),
@@ -138,7 +144,10 @@ int main(int argc, char** argv) {
     std::vector<Child> children;
     if (f != mapcomm::Framework::Uninformed)
       children.push_back(spawn("sensor", binDir / "mapcomm-sensor", common, fs::path(outDir) / "sensor.log"));
-    children.push_back(spawn("actor", binDir / "mapcomm-actor", common, fs::path(outDir) / "actor.log"));
+    std::vector<std::string> actorArgs = common;
+    if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
+    if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
     bool timedOut = false;
     while (true) {

@@ -23,6 +23,8 @@ struct RunOptions {
   double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
   std::string session;                    // --session NAME: pair only with a peer of that name
   int waitForReaders = 1;                 // readers each data writer waits for before the run
+  int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none
+  int viewStepMs = 0;                     // Actor: --view-step-ms, slowest pace for a watcher; 0: full speed
 };
 
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
