@@ -27,8 +27,8 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   cli.add_option("--peer-timeout", options.peerTimeoutSeconds, "Sensor: seconds without a plan before it gives up");
   cli.add_option("--session", options.session, "pair only with a peer started with the same --session NAME");
   cli.add_option("--wait-for-readers", options.waitForReaders,
-                 "before the first step, wait (up to --handshake-timeout) until each data writer has N readers: "
-                 "the peer plus N-1 monitors or recorders (default 1)");
+                 "before the first step, wait (up to --handshake-timeout) until this program's data topic "
+                 "(Sensor: abstractions, Actor: plans) has N readers: the peer plus N-1 monitors (default 1)");
   if (program == "mapcomm-actor") {
     cli.add_option("--view", options.viewPort, "serve the live view on http://127.0.0.1:PORT/ (1..65535)");
     cli.add_option("--view-step-ms", options.viewStepMs, "with --view: each step lasts at least this many ms, to watch (0..10000)");

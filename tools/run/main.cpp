@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
                  "session name both programs pair on (default: one drawn at random, so that runs sharing a DDS "
                  "domain never pair across)");
   cli.add_option("--wait-for-readers", waitForReaders,
-                 "each data writer waits for N readers before the first step: the peer plus N-1 monitors");
+                 "the Sensor waits until the abstraction topic has N readers before its first abstraction: the "
+                 "Actor plus N-1 monitors or recorders");
   cli.add_option("--view", viewPort, "the Actor serves the live view on http://127.0.0.1:PORT/ (1..65535)");
   cli.add_option("--view-step-ms", viewStepMs, "with --view: each step lasts at least this many ms, to watch");
   CLI11_PARSE(cli, argc, argv);
@@ -136,14 +137,17 @@ int main(int argc, char** argv) {
     if (!domain.empty()) common.insert(common.end(), {"--domain", domain});
     if (!profile.empty()) common.insert(common.end(), {"--profile", profile});
     if (session.empty()) session = "run-" + std::to_string(getpid()) + "-" + std::to_string(std::random_device{}());
-    common.insert(common.end(), {"--session", session, "--wait-for-readers", std::to_string(waitForReaders)});
+    common.insert(common.end(), {"--session", session});
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
 
     mapcomm::app::installStopHandlers();
     std::vector<Child> children;
-    if (f != mapcomm::Framework::Uninformed)
-      children.push_back(spawn("sensor", binDir / "mapcomm-sensor", common, fs::path(outDir) / "sensor.log"));
+    if (f != mapcomm::Framework::Uninformed) {
+      std::vector<std::string> sensorArgs = common;
+      sensorArgs.insert(sensorArgs.end(), {"--wait-for-readers", std::to_string(waitForReaders)});
+      children.push_back(spawn("sensor", binDir / "mapcomm-sensor", sensorArgs, fs::path(outDir) / "sensor.log"));
+    }
     std::vector<std::string> actorArgs = common;
     if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
     children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
