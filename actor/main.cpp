@@ -108,7 +108,7 @@ int run(const app::RunOptions& options) {
   std::optional<std::uint32_t> sensorSeed;
   if (options.framework != Framework::Uninformed) {
     session = std::make_unique<transport::DdsSession>(
-        transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session}));
+        transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
     const transport::HandshakeResult hello = transport::handshake(
         *session,
         transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session),

@@ -30,7 +30,7 @@ RUN apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
       build-essential cmake pkg-config python3 iproute2 \
       libeigen3-dev libopencv-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
-      libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools \
+      libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools libssl-dev openssl \
       libgtest-dev libgmock-dev libbenchmark-dev \
       libgdal-dev coinor-libipopt-dev \
  && rm -rf /var/lib/apt/lists/*

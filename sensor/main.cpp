@@ -79,7 +79,7 @@ int run(const app::RunOptions& options) {
   const Scenario& scenario = loaded.scenario;
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
   transport::DdsSession session(transport::Role::Sensor,
-                                transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session}));
+                                transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
   const transport::HelloInfo mine =
       transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
   SensorCounters counters;

@@ -1,17 +1,25 @@
 # DDS adapter between the core messages and Fast DDS: wire conversion, configuration, sessions.
 include(GNUInstallDirs)
+find_library(TINYXML2_LIBRARY NAMES tinyxml2 REQUIRED)
+find_package(OpenSSL REQUIRED)
+
+# The DDS-Security files' checks (OpenSSL and tinyxml2, no DDS header): also for mapcomm-run,
+# which checks both roles' files before it starts either program.
+add_library(mapcomm_security src/SecurityFiles.cpp)
+target_include_directories(mapcomm_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mapcomm_security PRIVATE OpenSSL::Crypto ${TINYXML2_LIBRARY})
 
 add_library(mapcomm_transport
   src/DdsConfig.cpp
   src/DdsSession.cpp
   src/Handshake.cpp
   src/Hello.cpp
+  src/Security.cpp
   src/TopicProfiles.cpp
   src/WireCodec.cpp
 )
 target_include_directories(mapcomm_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-find_library(TINYXML2_LIBRARY NAMES tinyxml2 REQUIRED)
-target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core fastrtps PRIVATE ${TINYXML2_LIBRARY})
+target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core mapcomm_security fastrtps PRIVATE ${TINYXML2_LIBRARY})
 
 # Test-only raw access to a session's writers (fault injection); never linked into the programs.
 add_library(mapcomm_transport_testing STATIC testing/DdsSessionTestAccess.cpp)

@@ -13,13 +13,16 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   CLI::App cli{program + ": one robot of the mapcomm pair (Actor: rover; Sensor: drone), over DDS"};
   std::string framework = "as";
   long long seed = 1;
-  std::string domain, profile, peers;
+  std::string domain, profile, peers, security;
   cli.add_option("--scenario", options.scenarioFile, "scenario YAML file")->required();
   cli.add_option("--framework", framework, "u (no Sensor), as (abstraction selection), fi (full information)");
   cli.add_option("--seed", seed, "random seed, 0..4294967295 (noise and target walk)");
   cli.add_option("--domain", domain, "DDS domain id 0..232 (default: $MAPCOMM_DDS_DOMAIN or 0)");
   cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or config/dds/loopback.xml)");
   cli.add_option("--peers", peers, "comma-separated IPv4 initial peers (default: $MAPCOMM_DDS_PEERS)");
+  cli.add_option("--security", security,
+                 "DDS-Security folder made by scripts/make-security: authentication, access control, encrypted "
+                 "data topics (default: $MAPCOMM_DDS_SECURITY, else off)");
   cli.add_option("--out", options.outDir, "folder for the results")->required();
   cli.add_option("--set", options.overrides, "override a scenario key, e.g. --set actor.noise_variance=1e-5");
   cli.add_option("--log-level", options.logLevel, "error, warn, info or debug");
@@ -43,6 +46,7 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (!domain.empty()) options.domain = domain;
   if (!profile.empty()) options.profile = profile;
   if (!peers.empty()) options.peers = peers;
+  if (!security.empty()) options.security = security;
   if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
   if (!(options.peerTimeoutSeconds > 0.0)) throw std::invalid_argument("--peer-timeout must be positive");
   if (options.waitForReaders < 1 || options.waitForReaders > 64)

@@ -20,6 +20,10 @@ set(MAPCOMM_SYSTEM_TESTS
   two_namespaces
   loss_same_result
   concurrent_pairs
+  secure_run_equals_unsecured
+  secure_rejects_outsiders
+  secure_capture_no_plaintext
+  secure_bad_files
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

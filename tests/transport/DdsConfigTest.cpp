@@ -118,3 +118,20 @@ TEST(DdsConfig, ValidateHandBuiltConfig) {
   config.profileFile = "";
   expectInvalid([&] { validateDdsConfig(config); }, "DdsConfig.profileFile");
 }
+
+TEST(DdsConfig, SecurityFolderFromFlagOrEnvironmentElseOff) {
+  EXPECT_TRUE(resolveDdsConfig({}, fakeEnv({})).securityDir.empty());
+  EXPECT_TRUE(resolveDdsConfig({}, fakeEnv({{kSecurityEnv, ""}})).securityDir.empty());
+  EXPECT_EQ(resolveDdsConfig({}, fakeEnv({{kSecurityEnv, kConfigDir}})).securityDir, kConfigDir);
+  DdsOverrides overrides;
+  overrides.securityDir = std::string(MAPCOMM_SOURCE_DIR) + "/scripts";
+  EXPECT_EQ(resolveDdsConfig(overrides, fakeEnv({{kSecurityEnv, kConfigDir}})).securityDir, *overrides.securityDir);
+}
+
+TEST(DdsConfig, SecurityFolderThatIsNoFolderNamesItsSource) {
+  DdsOverrides overrides;
+  overrides.securityDir = kConfigDir + "loopback.xml";
+  expectInvalid([&] { resolveDdsConfig(overrides, fakeEnv({})); }, std::string(kSecurityFlag) + ": DDS-Security folder");
+  expectInvalid([&] { resolveDdsConfig({}, fakeEnv({{kSecurityEnv, "/nonexistent/sec"}})); },
+                std::string(kSecurityEnv) + ": DDS-Security folder '/nonexistent/sec' is not a folder");
+}

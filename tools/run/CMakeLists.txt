@@ -1,2 +1,2 @@
 add_executable(mapcomm-run main.cpp ResultsMerge.cpp)
-target_link_libraries(mapcomm-run PRIVATE mapcomm_app nlohmann_json::nlohmann_json)
+target_link_libraries(mapcomm-run PRIVATE mapcomm_app mapcomm_security nlohmann_json::nlohmann_json)

@@ -22,6 +22,8 @@
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Scenario.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
+#include "mapcomm/transport/DdsConfig.hpp"
+#include "mapcomm/transport/SecurityFiles.hpp"
 
 extern char** environ;
 namespace fs = std::filesystem;
@@ -78,7 +80,7 @@ std::string lastLine(const fs::path& log) {
 
 int main(int argc, char** argv) {
   CLI::App cli{"mapcomm-run: run the Actor and the Sensor as two processes over DDS on this host"};
-  std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session;
+  std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session, security;
   int waitForReaders = 1;
   long long seed = 1;
   double timeoutSeconds = 900;
@@ -90,6 +92,9 @@ int main(int argc, char** argv) {
   cli.add_option("--set", overrides, "override a scenario key (passed to both programs)");
   cli.add_option("--domain", domain, "DDS domain 0..232 (default: $MAPCOMM_DDS_DOMAIN, else one derived from the process id)");
   cli.add_option("--profile", profile, "Fast DDS XML profile (default: $MAPCOMM_DDS_PROFILE or the loopback profile)");
+  cli.add_option("--security", security,
+                 "DDS-Security folder made by scripts/make-security, for both programs (default: $MAPCOMM_DDS_SECURITY, "
+                 "else off)");
   cli.add_option("--timeout", timeoutSeconds, "seconds before both programs are stopped");
   cli.add_option("--log-level", logLevel, "error, warn, info or debug (for both programs)");
   cli.add_option("--session", session,
@@ -109,6 +114,12 @@ int main(int argc, char** argv) {
                                     "--out", outDir, "--log-level", logLevel};
     if (!domain.empty()) common.insert(common.end(), {"--domain", domain});
     if (!profile.empty()) common.insert(common.end(), {"--profile", profile});
+    if (security.empty() && std::getenv(mapcomm::transport::kSecurityEnv)) security = std::getenv(mapcomm::transport::kSecurityEnv);
+    if (!security.empty()) {  // both roles' files, checked before either program starts
+      if (f != mapcomm::Framework::Uninformed) mapcomm::transport::resolveSecurityFiles(security, "sensor");
+      mapcomm::transport::resolveSecurityFiles(security, "actor");
+      common.insert(common.end(), {"--security", fs::absolute(security).string()});
+    }
     if (session.empty()) session = "run-" + std::to_string(getpid()) + "-" + std::to_string(std::random_device{}());
     common.insert(common.end(), {"--session", session, "--wait-for-readers", std::to_string(waitForReaders)});
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});

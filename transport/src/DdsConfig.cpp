@@ -43,6 +43,14 @@ void checkProfile(const std::string& path, const std::string& source) {
   }
 }
 
+void checkSecurityDir(const std::string& path, const std::string& source) {
+  std::error_code ec;
+  if (path.empty()) throw std::invalid_argument(source + ": empty DDS-Security folder name");
+  if (!std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument(source + ": DDS-Security folder '" + path +
+                                "' is not a folder (make one with scripts/make-security DIR)");
+}
+
 void checkPeer(const std::string& peer, const std::string& source) {
   in_addr address{};
   // inet_pton accepts only the dotted-quad form a.b.c.d with decimal octets 0..255.
@@ -143,6 +151,13 @@ DdsConfig resolveDdsConfig(const DdsOverrides& explicitValues, const EnvLookup& 
   } else if (auto value = lookup(env, kPeersEnv)) {
     config.initialPeers = parsePeers(*value, kPeersEnv);
   }
+  if (explicitValues.securityDir) {
+    config.securityDir = *explicitValues.securityDir;
+    checkSecurityDir(config.securityDir, kSecurityFlag);
+  } else if (auto value = lookup(env, kSecurityEnv)) {
+    config.securityDir = *value;
+    checkSecurityDir(config.securityDir, kSecurityEnv);
+  }
   if (!explicitValues.sessionName.empty()) config.partition = "mapcomm/" + explicitValues.sessionName;
   return config;
 }
@@ -156,6 +171,7 @@ void validateDdsConfig(const DdsConfig& config) {
   for (const std::string& peer : config.initialPeers) {
     checkPeer(peer, "DdsConfig.initialPeers");
   }
+  if (!config.securityDir.empty()) checkSecurityDir(config.securityDir, "DdsConfig.securityDir");
 }
 
 }  // namespace mapcomm::transport

@@ -13,6 +13,7 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "DdsSessionImpl.hpp"
+#include "mapcomm/transport/Security.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 #include "mapcommPubSubTypes.h"
@@ -235,6 +236,8 @@ void DdsSession::Impl::createParticipant(const DdsConfig& config) {
       throw std::invalid_argument("DDS initial peer '" + peer + "' is not an IPv4 address");
     qos.wire_protocol().builtin.initialPeersList.push_back(locator);
   }
+  // DDS-Security (docs/security.md): the files are checked first, so an error names the bad one.
+  if (!config.securityDir.empty()) addSecurityProperties(resolveSecurityFiles(config.securityDir, toString(role)), qos);
   participant = fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos);
   if (participant == nullptr)
     throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(config.domain) +

@@ -16,6 +16,7 @@ struct RunOptions {
   std::optional<std::string> domain;   // as typed; resolved with MAPCOMM_DDS_DOMAIN
   std::optional<std::string> profile;  // as typed; resolved with MAPCOMM_DDS_PROFILE
   std::optional<std::string> peers;    // as typed; resolved with MAPCOMM_DDS_PEERS
+  std::optional<std::string> security; // as typed; resolved with MAPCOMM_DDS_SECURITY (docs/security.md)
   std::string outDir;
   std::vector<std::string> overrides;  // --set key=value
   std::string logLevel = "info";

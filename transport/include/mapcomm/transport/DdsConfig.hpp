@@ -6,6 +6,7 @@
 //   domain         --domain       MAPCOMM_DDS_DOMAIN     0
 //   profile file   --profile      MAPCOMM_DDS_PROFILE    config/dds/loopback.xml (defaultProfilePath)
 //   initial peers  --peers        MAPCOMM_DDS_PEERS      none (the profile's own peers only)
+//   security       --security     MAPCOMM_DDS_SECURITY   none (DDS-Security off; docs/security.md)
 // An empty environment variable counts as unset. Peers are comma-separated IPv4 addresses.
 // The flag names are the ones the programs are expected to use; errors name them so that the
 // message points at what the user typed.
@@ -19,9 +20,11 @@ namespace mapcomm::transport {
 constexpr const char* kDomainFlag = "--domain";
 constexpr const char* kProfileFlag = "--profile";
 constexpr const char* kPeersFlag = "--peers";
+constexpr const char* kSecurityFlag = "--security";
 constexpr const char* kDomainEnv = "MAPCOMM_DDS_DOMAIN";
 constexpr const char* kProfileEnv = "MAPCOMM_DDS_PROFILE";
 constexpr const char* kPeersEnv = "MAPCOMM_DDS_PEERS";
+constexpr const char* kSecurityEnv = "MAPCOMM_DDS_SECURITY";
 
 /// Highest domain id: Fast DDS's default port mapping (7400 + 250 * domain + offsets) stays
 /// below 65536 only up to domain 232.
@@ -34,6 +37,7 @@ struct DdsConfig {
   std::string profileFile;                // XML file defining participant profile "mapcomm_participant"
   std::vector<std::string> initialPeers;  // IPv4 addresses added to the profile's initial peers
   std::string partition;                  // DDS partition of every endpoint ("" = the default one)
+  std::string securityDir;                // folder of scripts/make-security ("" = DDS-Security off)
 };
 
 /// Values given explicitly (as typed, unparsed); std::nullopt = not given.
@@ -42,6 +46,7 @@ struct DdsOverrides {
   std::optional<std::string> profileFile;
   std::optional<std::string> initialPeers;  // comma-separated
   std::string sessionName;                  // the programs' --session NAME: partition "mapcomm/NAME"
+  std::optional<std::string> securityDir;   // --security DIR
 };
 
 /// Environment lookup: returns the variable's value or std::nullopt. Injectable for tests.
@@ -57,7 +62,8 @@ std::string defaultProfilePath();
 
 /// Applies the resolution rules above. Throws std::invalid_argument naming the flag or the
 /// environment variable a bad value came from: domain not an integer in 0..kMaxDomain, profile
-/// file not a readable regular file, a peer not a dotted-quad IPv4 address.
+/// file not a readable regular file, a peer not a dotted-quad IPv4 address, a security folder that
+/// is not a folder (its files are checked per role when the session starts: SecurityFiles.hpp).
 DdsConfig resolveDdsConfig(const DdsOverrides& explicitValues = {}, const EnvLookup& env = processEnvironment);
 
 /// Parsing helpers used by resolveDdsConfig; `source` names the flag / variable in errors.

@@ -1,0 +1,25 @@
+# A secured Actor never pairs with, nor takes an abstraction from, a Sensor without keys or with
+# keys of another CA: it ends as a run without its Sensor (uninformed, no message, the timeout
+# counted), and that Sensor ends without its Actor (exit 3).
+source "$(dirname "$0")/common.sh"
+SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
+"$SOURCE/scripts/make-security" "$WORK/sec" > /dev/null || fail "make-security"
+"$SOURCE/scripts/make-security" "$WORK/other" > /dev/null || fail "make-security (other CA)"
+outsider() {  # name, extra sensor flags...
+  local name=$1; shift
+  timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --session s --out "$WORK/$name-s" \
+    --handshake-timeout 6 "$@" > "$WORK/$name-sensor.log" 2>&1 &
+  local sensor=$!
+  timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --session s --out "$WORK/$name-a" \
+    --handshake-timeout 4 --security "$WORK/sec" > "$WORK/$name-actor.log" 2>&1 ||
+    { cat "$WORK/$name-actor.log"; fail "$name: actor failed"; }
+  set +e; wait $sensor; local rc=$?; set -e
+  ! grep -q "Sensor found" "$WORK/$name-actor.log" || { cat "$WORK/$name-actor.log"; fail "$name: the Actor paired"; }
+  [ "$(json "$WORK/$name-a/summary.json" messages)" = 0 ] || fail "$name: the Actor took abstractions"
+  [ "$(json "$WORK/$name-a/summary.json" sensor_timeouts)" -ge 1 ] || fail "$name: no sensor timeout counted"
+  [ "$(json "$WORK/$name-a/summary.json" reached_goal)" = "True" ] || fail "$name: goal not reached"
+  [ $rc = 3 ] || { cat "$WORK/$name-sensor.log"; fail "$name: the Sensor exited $rc, expected 3 (no Actor)"; }
+  echo "$name: the Actor ran uninformed, the Sensor found no Actor"
+}
+outsider no-keys
+outsider other-ca --security "$WORK/other"
