@@ -1,6 +1,7 @@
 # A secured Actor never pairs with, nor takes an abstraction from, a Sensor without keys or with
 # keys of another CA: it ends as a run without its Sensor (uninformed, no message, the timeout
-# counted), and that Sensor ends without its Actor (exit 3).
+# counted), and that Sensor ends without its Actor (exit 3). An identity may not create the
+# endpoints its permissions do not grant.
 source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
 "$SOURCE/scripts/make-security" "$WORK/sec" > /dev/null || fail "make-security"
@@ -23,3 +24,18 @@ outsider() {  # name, extra sensor flags...
 }
 outsider no-keys
 outsider other-ca --security "$WORK/other"
+# Access control: an Actor started with the Sensor's identity and permissions (valid, signed by the
+# right CA) may not create the Actor's endpoints: Fast DDS refuses them, the program exits 2.
+mkdir "$WORK/impostor"
+cp "$WORK/sec/ca.pem" "$WORK/sec/governance.p7s" "$WORK/impostor/"
+cp "$WORK/sec/sensor.pem" "$WORK/impostor/actor.pem"
+cp "$WORK/sec/sensor.key" "$WORK/impostor/actor.key"
+cp "$WORK/sec/permissions-sensor.p7s" "$WORK/impostor/permissions-actor.p7s"
+set +e
+timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/impostor-a" --handshake-timeout 2 \
+  --security "$WORK/impostor" > "$WORK/impostor.log" 2>&1
+rc=$?
+set -e
+[ $rc = 2 ] && grep -q "not found in allow rule" "$WORK/impostor.log" ||
+  { cat "$WORK/impostor.log"; fail "an Actor with the Sensor's permissions: exit $rc, expected 2 (access denied)"; }
+echo "impostor: an Actor with the Sensor's identity may not create the Actor's endpoints"
