@@ -103,6 +103,15 @@ TEST_F(SecurityFilesTest, FilesOfAnotherCaAreRejected) {
   expectRejected(dir, "actor", "governance.p7s", "not signed by the CA");
 }
 
+TEST_F(SecurityFilesTest, AnEncryptedKeyIsRejectedWithoutPrompting) {
+  const fs::path dir = copyOfGood("encrypted");
+  const std::string command = "openssl pkey -in " + (dir / "actor.key").string() + " -aes256 -passout pass:secret -out " +
+                              (dir / "actor.key.enc").string() + " && mv " + (dir / "actor.key.enc").string() + " " +
+                              (dir / "actor.key").string() + " < /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  expectRejected(dir, "actor", "actor.key", "not an unencrypted PEM key");
+}
+
 TEST_F(SecurityFilesTest, AnEditedSignedDocumentIsRejected) {
   const fs::path dir = copyOfGood("edited");
   std::ifstream in(dir / "permissions-actor.p7s");

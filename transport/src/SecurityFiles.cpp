@@ -232,7 +232,9 @@ SecurityFiles resolveSecurityFiles(const std::string& directory, const std::stri
   files.subject = subjectOf(cert.get());
 
   const std::string keyText = readFile(files.privateKey, "the " + role + " private key");
-  const Owned<EVP_PKEY> key(PEM_read_bio_PrivateKey(memoryBio(keyText).get(), nullptr, nullptr, nullptr));
+  // No pass phrase: without a callback OpenSSL would prompt on the terminal for an encrypted key.
+  pem_password_cb* noPassphrase = [](char*, int, int, void*) { return 0; };
+  const Owned<EVP_PKEY> key(PEM_read_bio_PrivateKey(memoryBio(keyText).get(), nullptr, noPassphrase, nullptr));
   if (!key) fail(files.privateKey, "the " + role + " private key is not an unencrypted PEM key" + sslError());
   if (X509_check_private_key(cert.get(), key.get()) != 1)
     fail(files.privateKey, "the " + role + " private key is not the key of " + files.certificate + sslError());
