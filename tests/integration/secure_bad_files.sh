@@ -40,4 +40,15 @@ variant foreign; cp "$WORK/good/actor.pem" "$WORK/foreign/sensor.pem"
 set +e; "$SOURCE/scripts/make-security" "$WORK/foreign" > "$WORK/log" 2>&1; rc=$?; set -e
 [ $rc = 1 ] && grep -qF "$WORK/foreign/sensor.key is not the key of $WORK/foreign/sensor.pem" "$WORK/log" ||
   { cat "$WORK/log"; fail "make-security on a mixed folder: exit $rc"; }
-echo "bad files refused with exit 2, each naming its file"
+# make-security is idempotent: a second run keeps every file as it is.
+before=$(cd "$WORK/good" && sha256sum -- *)
+"$SOURCE/scripts/make-security" "$WORK/good" > /dev/null || fail "make-security on a complete folder"
+[ "$(cd "$WORK/good" && sha256sum -- *)" = "$before" ] || fail "make-security changed a complete folder"
+# A document signed by another CA is an error, not silently kept.
+variant resigned
+"$SOURCE/scripts/make-security" "$WORK/other" > /dev/null
+cp "$WORK/other/governance.p7s" "$WORK/resigned/governance.p7s"
+set +e; "$SOURCE/scripts/make-security" "$WORK/resigned" > "$WORK/log" 2>&1; rc=$?; set -e
+[ $rc = 1 ] && grep -qF "$WORK/resigned/governance.p7s is not signed by" "$WORK/log" ||
+  { cat "$WORK/log"; fail "make-security kept a governance of another CA: exit $rc"; }
+echo "bad files refused with exit 2, each naming its file; make-security idempotent"
