@@ -22,6 +22,10 @@ set(MAPCOMM_SYSTEM_TESTS
   concurrent_pairs
   live_view_in_chromium
   replay_from_run_folder
+  secure_run_equals_unsecured
+  secure_rejects_outsiders
+  secure_capture_no_plaintext
+  secure_bad_files
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

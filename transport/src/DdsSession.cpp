@@ -14,6 +14,7 @@
 
 #include "DdsSessionImpl.hpp"
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
+#include "mapcomm/transport/Security.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 #include "mapcomm/transport/WireTypes.hpp"
@@ -238,6 +239,8 @@ void DdsSession::Impl::createParticipant(const DdsConfig& config) {
   }
   // No 60-byte statistics submessage in any datagram, smaller announcements (see the header).
   stripStatistics(qos);
+  // DDS-Security (docs/security.md): the files are checked first, so an error names the bad one.
+  if (!config.securityDir.empty()) addSecurityProperties(resolveSecurityFiles(config.securityDir, toString(role)), qos);
   participant = fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos);
   if (participant == nullptr)
     throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(config.domain) +
