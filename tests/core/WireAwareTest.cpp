@@ -32,8 +32,8 @@ WireAwareChoice bruteForce(const EncoderChoice& as, const EncoderParams& e, cons
   for (std::size_t t = 0; t < as.costs.size(); ++t)
     for (int k = 1; k <= kMax; ++k) {
       const double residual = as.costs[t] - e.lambdaPerCell * as.sentCells[t];
-      const double c = residual + delta * (k - 1) / 2.0 +
-                       e.lambdaPerCell / b.value * (e.messageBits + b.index + as.sentCells[t] * b.value + gammaBits(k)) / k;
+      const double c = residual + e.lambdaPerCell / b.value * (b.index + as.sentCells[t] * b.value) + delta * (k - 1) / 2.0 +
+                       e.lambdaPerCell / b.value * (e.messageBits + gammaBits(k)) / k;
       if (c < best.cost - 1e-15) best = WireAwareChoice{static_cast<int>(t), k, c};
     }
   return best;
@@ -74,7 +74,7 @@ TEST(WireAwareEncoderTest, ExchangesThinOutWhereTheyDoNotMatterAndNotWhereTheyDo
   EXPECT_EQ(selectWireAware(busy, e, b, 1).interval, 1);
 }
 
-TEST(WireAwareEncoderTest, FreeWireAndOneStepIsAsChoice) {
+TEST(WireAwareEncoderTest, FreeWireIsAsChoiceEveryStep) {
   std::mt19937 rng(5);
   EncoderParams e;
   e.messageBits = 0;
@@ -90,7 +90,9 @@ TEST(WireAwareEncoderTest, FreeWireAndOneStepIsAsChoice) {
     int asTheta = 0;
     for (std::size_t t = 1; t < as.costs.size(); ++t)
       if (as.costs[t] < as.costs[static_cast<std::size_t>(asTheta)]) asTheta = static_cast<int>(t);
-    EXPECT_EQ(selectWireAware(as, e, b, 1).theta, asTheta);
+    const WireAwareChoice wire = selectWireAware(as, e, b, 8);
+    EXPECT_EQ(wire.theta, asTheta);
+    EXPECT_EQ(wire.interval, 1);
   }
 }
 
