@@ -101,10 +101,10 @@ void DenseVersusFast(benchmark::State& state) {
       start = std::chrono::steady_clock::now();
       if (runFast)
         for (const auto& [cells, v] : readings) fast.addAverage(cells, v, 1e-3);
-      const std::vector<double>& mean = fast.mean();
+      if (runFast) fast.update();
       fastSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (t + 1 == steps && runDense && runFast)
-        for (int j = 0; j < grid.cellCount(); ++j) maxDifference = std::max(maxDifference, std::abs(mean[static_cast<std::size_t>(j)] - dense.mean()[j]));
+        for (int j = 0; j < grid.cellCount(); ++j) maxDifference = std::max(maxDifference, std::abs(fast.mean(j) - dense.mean()[j]));
     }
   }
   state.counters["cells"] = grid.cellCount();

@@ -6,6 +6,7 @@ add_library(mapcomm_core
   core/src/Codebook.cpp
   core/src/Encoder.cpp
   core/src/GridMap.cpp
+  core/src/IncrementalPlanner.cpp
   core/src/InProcessRun.cpp
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp

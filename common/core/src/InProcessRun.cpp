@@ -5,11 +5,13 @@
 namespace mapcomm {
 
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
-                             Framework framework, std::uint64_t seed, const DecoderFactory& decoderFactory) {
+                             Framework framework, std::uint64_t seed, const DecoderFactory& decoderFactory,
+                             const StepObserver& observer) {
   ActorAgent actor(scenario, truth, &codebook, framework, seed, decoderFactory);
   std::unique_ptr<SensorAgent> sensor;
   if (framework != Framework::Uninformed) sensor = std::make_unique<SensorAgent>(scenario, truth, codebook, framework, seed);
   InProcessResult result;
+  result.firstPlanMs = actor.firstPlanMs();
   while (!actor.done()) {
     const PlanPacket plan = actor.beginStep();
     double encoderMs = 0.0;
@@ -24,6 +26,7 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
     StepRecord record = actor.endStep();
     record.encoderMs = encoderMs;
     result.steps.push_back(record);
+    if (observer) observer(result.steps.back(), actor);
   }
   result.summary = summarise(result.steps, toString(framework), seed, actor.reachedGoal(), actor.accumulatedCost());
   result.finalEstimate = actor.decoder().projectedMean();

@@ -4,101 +4,54 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace mapcomm {
-namespace {
-
-// One-dimensional squared Euclidean distance transform (Felzenszwalb and Huttenlocher 2012):
-// out[q] = min_p (q - p)^2 + f[p], exactly, in O(n). f uses `infinity` for "no site".
-void distanceTransform1d(const std::vector<double>& f, std::vector<double>& out, std::vector<int>& v,
-                         std::vector<double>& z) {
-  const int n = static_cast<int>(f.size());
-  const double inf = std::numeric_limits<double>::infinity();
-  int k = -1;
-  for (int q = 0; q < n; ++q) {
-    if (f[static_cast<std::size_t>(q)] == inf) continue;
-    while (k >= 0) {
-      const int p = v[static_cast<std::size_t>(k)];
-      const double s = ((f[static_cast<std::size_t>(q)] + q * 1.0 * q) - (f[static_cast<std::size_t>(p)] + p * 1.0 * p)) /
-                       (2.0 * (q - p));
-      if (s <= z[static_cast<std::size_t>(k)]) {
-        --k;
-      } else {
-        break;
-      }
-    }
-    ++k;
-    v[static_cast<std::size_t>(k)] = q;
-    if (k == 0) {
-      z[0] = -inf;
-    } else {
-      const int p = v[static_cast<std::size_t>(k - 1)];
-      z[static_cast<std::size_t>(k)] = ((f[static_cast<std::size_t>(q)] + q * 1.0 * q) - (f[static_cast<std::size_t>(p)] + p * 1.0 * p)) /
-                                        (2.0 * (q - p));
-    }
-    z[static_cast<std::size_t>(k) + 1] = inf;
-  }
-  if (k < 0) {
-    std::fill(out.begin(), out.end(), inf);
-    return;
-  }
-  int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[static_cast<std::size_t>(j) + 1] < q) ++j;
-    const int p = v[static_cast<std::size_t>(j)];
-    out[static_cast<std::size_t>(q)] = (q - p) * 1.0 * (q - p) + f[static_cast<std::size_t>(p)];
-  }
-}
-
-}  // namespace
 
 PathConverter::PathConverter(const GridShape& grid, double sigma) : grid_(grid) {
   if (!(sigma > 0.0)) throw std::invalid_argument("encoder.sigma must be positive");
-  const long long maxSquared = static_cast<long long>(grid.rows - 1) * (grid.rows - 1) +
-                               static_cast<long long>(grid.cols - 1) * (grid.cols - 1);
-  table_.resize(static_cast<std::size_t>(maxSquared) + 1);
-  const double scale = 1.0 / (2.0 * sigma * sigma);
-  for (std::size_t d2 = 0; d2 < table_.size(); ++d2) table_[d2] = std::exp(-static_cast<double>(d2) * scale);
-  const std::size_t n = static_cast<std::size_t>(grid.cellCount());
-  squared_.resize(n);
-  weights_.resize(n);
-  const std::size_t longest = static_cast<std::size_t>(std::max(grid.rows, grid.cols));
-  line_.resize(longest);
-  lineOut_.resize(longest);
-  sites_.resize(longest);
-  breaks_.resize(longest + 1);
+  scale_ = 1.0 / (2.0 * sigma * sigma);
 }
 
-void PathConverter::transformLines(int lines, int length, int lineStride, int cellStride) {
-  line_.resize(static_cast<std::size_t>(length));
-  lineOut_.resize(static_cast<std::size_t>(length));
-  for (int l = 0; l < lines; ++l) {
-    const std::size_t first = static_cast<std::size_t>(l) * static_cast<std::size_t>(lineStride);
-    for (int i = 0; i < length; ++i) line_[static_cast<std::size_t>(i)] = squared_[first + static_cast<std::size_t>(i * cellStride)];
-    distanceTransform1d(line_, lineOut_, sites_, breaks_);
-    for (int i = 0; i < length; ++i) squared_[first + static_cast<std::size_t>(i * cellStride)] = lineOut_[static_cast<std::size_t>(i)];
+void PathConverter::setPath(const std::vector<int>& path) {
+  rowStart_.clear();
+  columns_.clear();
+  if (path.empty()) return;
+  std::vector<std::pair<int, int>> cells;  // (row, col)
+  cells.reserve(path.size());
+  for (int cell : path) cells.emplace_back(cell / grid_.cols, cell % grid_.cols);
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  firstRow_ = cells.front().first;
+  const int rows = cells.back().first - firstRow_ + 1;
+  rowStart_.assign(static_cast<std::size_t>(rows) + 1, 0);
+  for (const auto& [row, col] : cells) ++rowStart_[static_cast<std::size_t>(row - firstRow_) + 1];
+  for (std::size_t r = 1; r < rowStart_.size(); ++r) rowStart_[r] += rowStart_[r - 1];
+  for (const auto& cell : cells) columns_.push_back(cell.second);
+}
+
+double PathConverter::weight(int cell) const {
+  if (columns_.empty()) return 0.0;
+  const int row = cell / grid_.cols, col = cell % grid_.cols;
+  const int rows = static_cast<int>(rowStart_.size()) - 1;
+  long long best = std::numeric_limits<long long>::max();
+  // Rows at distance dr above and below; stop once dr^2 alone is no better than the best.
+  for (int dr = 0;; ++dr) {
+    const long long rowPart = static_cast<long long>(dr) * dr;
+    if (rowPart >= best) break;
+    const int candidates[2] = {row - dr - firstRow_, row + dr - firstRow_};
+    const bool above = candidates[0] >= 0 && candidates[0] < rows, below = dr > 0 && candidates[1] >= 0 && candidates[1] < rows;
+    if (candidates[0] < 0 && candidates[1] >= rows) break;  // both sides beyond the path's rows
+    for (int side = 0; side < 2; ++side) {
+      if (side == 0 ? !above : !below) continue;
+      const auto first = columns_.begin() + rowStart_[static_cast<std::size_t>(candidates[side])];
+      const auto last = columns_.begin() + rowStart_[static_cast<std::size_t>(candidates[side]) + 1];
+      const auto at = std::lower_bound(first, last, col);  // nearest columns: *at and the one before
+      if (at != last) best = std::min(best, rowPart + static_cast<long long>(*at - col) * (*at - col));
+      if (at != first) best = std::min(best, rowPart + static_cast<long long>(col - *(at - 1)) * (col - *(at - 1)));
+    }
   }
-}
-
-const std::vector<double>& PathConverter::weights(const std::vector<int>& path) {
-  if (path.empty()) {
-    std::fill(weights_.begin(), weights_.end(), 0.0);
-    return weights_;
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  std::fill(squared_.begin(), squared_.end(), inf);
-  for (int cell : path) squared_[static_cast<std::size_t>(cell)] = 0.0;
-  // The transform is separable: every column, then every row.
-  transformLines(grid_.cols, grid_.rows, 1, grid_.cols);
-  transformLines(grid_.rows, grid_.cols, grid_.cols, 1);
-  // Squared distances between grid cells are integers, exact in double: look them up.
-  for (std::size_t j = 0; j < weights_.size(); ++j) weights_[j] = table_[static_cast<std::size_t>(squared_[j])];
-  return weights_;
-}
-
-std::vector<double> pathWeights(const GridShape& grid, const std::vector<int>& path, double sigma) {
-  PathConverter converter(grid, sigma);
-  return converter.weights(path);
+  return std::exp(-static_cast<double>(best) * scale_);
 }
 
 std::vector<double> pathWeightsDirect(const GridShape& grid, const std::vector<int>& path, double sigma) {

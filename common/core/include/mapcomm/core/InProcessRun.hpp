@@ -1,6 +1,7 @@
 #pragma once
 // The frameworks' step loop in one process: the same agents and packets as the DDS run.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mapcomm/core/Agents.hpp"
@@ -14,10 +15,15 @@ struct InProcessResult {
   std::vector<double> finalEstimate;   // projected
   std::vector<int> actorTraversed;     // cells entered
   std::vector<Cell> sensorPositions;   // p^S_t for the steps the Sensor sent
+  double firstPlanMs = 0.0;            // pi*_{-1} on the prior, not among the steps' plannerMs
 };
+
+/// Called after every step with that step's record and the Actor (e.g. for progress output).
+using StepObserver = std::function<void(const StepRecord& step, const ActorAgent& actor)>;
 
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
                              Framework framework, std::uint64_t seed,
-                             const DecoderFactory& decoderFactory = kalmanDecoderFactory());
+                             const DecoderFactory& decoderFactory = kalmanDecoderFactory(),
+                             const StepObserver& observer = {});
 
 }  // namespace mapcomm
