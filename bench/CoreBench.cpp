@@ -1,18 +1,26 @@
 // Speed and memory of the estimation and planning core.
 //   build/bin/mapcomm-bench-core --benchmark_filter=Mars    Scenario 1 (256 x 256), AS
 //   build/bin/mapcomm-bench-core --benchmark_filter=Map1024 the same kind of run on 1024 x 1024
+//   build/bin/mapcomm-bench-core --benchmark_filter=Map4096 on 4096 x 4096, first 1500 steps
+//   build/bin/mapcomm-bench-core --benchmark_filter=DecoderHorizon  scenarios/timing, T^S 15..2000
 //   build/bin/mapcomm-bench-core --benchmark_filter=Dense   the dense reference against the
 //                                                           fast decoder on the same work
 // Run one filter per process: peak_rss_mb is the process's peak (getrusage).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
 
 #include "DenseKalman.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/Abstraction.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/IncrementalPlanner.hpp"
+#include "mapcomm/io/Fnv1a.hpp"
+#include "mapcomm/io/MapImage.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 using namespace mapcomm;
@@ -47,30 +55,102 @@ void MarsScenarioAS(benchmark::State& state) {
 }
 BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The Mars map scaled 4x (each cell becomes 4 x 4 cells), positions and lawnmower scaled with
-// it, the windows and T^S kept: a 1024 x 1024 run of the same kind, four times as long.
+// The Mars map scaled k times (each cell becomes k x k cells), positions and lawnmower lanes
+// scaled with it, the windows and T^S kept, written as a 16-bit PNG and loaded like any scenario
+// (the load, hash included, is timed). maxSteps 0: the scenario's default for the map.
+struct ScaledMars {
+  io::LoadedScenario loaded;
+  double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
+  double hashMs = 0.0;  // the hash of the map's values alone
+};
+ScaledMars loadScaledMars(int k, int maxSteps) {
+  const io::LoadedScenario mars = io::loadScenario(kMars);
+  const GridShape small = mars.map.shape();
+  const GridShape big{small.rows * k, small.cols * k};
+  const std::string png = (std::filesystem::temp_directory_path() /
+                           ("mapcomm-bench-mars-x" + std::to_string(k) + "-" + std::to_string(::getpid()) + ".png"))
+                              .string();
+  {
+    std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
+    for (int r = 0; r < big.rows; ++r)
+      for (int c = 0; c < big.cols; ++c) values[static_cast<std::size_t>(r) * big.cols + c] = mars.map.at(Cell{r / k, c / k});
+    io::saveMapImage(png, GridMap(big, std::move(values)));
+  }
+  const Scenario& s = mars.scenario;
+  auto pair = [k](const std::string& key, Cell c) {
+    return key + "=[" + std::to_string(c.row * k) + ", " + std::to_string(c.col * k) + "]";
+  };
+  const std::vector<std::string> overrides = {
+      "map.file=" + png,
+      pair("actor.start", s.actor.start),
+      pair("actor.goal", s.actor.goal),
+      pair("sensor.start", s.sensor.start),
+      "sensor.path.lane_length=" + std::to_string(s.sensor.path.laneLength * k),
+      "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
+      "actor.max_steps=" + std::to_string(maxSteps),
+  };
+  ScaledMars out;
+  auto start = std::chrono::steady_clock::now();
+  out.loaded = io::loadScenario(kMars, overrides);
+  out.loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove(png);
+  start = std::chrono::steady_clock::now();
+  io::Fnv1a hash;
+  hash.add(out.loaded.map.values().data(), out.loaded.map.values().size() * sizeof(double));
+  benchmark::DoNotOptimize(hash.value);
+  out.hashMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProcessResult& r) {
+  report(state, r);
+  const double cells = mars.loaded.map.shape().cellCount();
+  state.counters["cells"] = cells;
+  state.counters["first_plan_ms"] = r.firstPlanMs;
+  state.counters["map_load_ms"] = mars.loadMs;
+  state.counters["map_hash_ms"] = mars.hashMs;
+  state.counters["peak_rss_bytes_per_cell"] = peakRssMb() * 1024.0 * 1024.0 / cells;
+  state.counters["decoder_bytes_per_cell"] = MapEstimator::bytesPerCell();
+  state.counters["planner_bytes_per_cell"] = IncrementalPlanner::bytesPerCell();
+}
+
+// 1024 x 1024 (k = 4), the whole run.
 void Map1024AS(benchmark::State& state) {
-  io::LoadedScenario loaded = io::loadScenario(kMars);
-  const GridShape small = loaded.map.shape();
-  const GridShape big{small.rows * 4, small.cols * 4};
-  std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
-  for (int r = 0; r < big.rows; ++r)
-    for (int c = 0; c < big.cols; ++c) values[static_cast<std::size_t>(r * big.cols + c)] = loaded.map.at(Cell{r / 4, c / 4});
-  const GridMap map(big, std::move(values));
-  Scenario s = loaded.scenario;
-  auto scale = [](Cell c) { return Cell{c.row * 4, c.col * 4}; };
-  s.actor.start = scale(s.actor.start);
-  s.actor.goal = scale(s.actor.goal);
-  s.sensor.start = scale(s.sensor.start);
-  s.sensor.path.laneLength *= 4;
-  s.sensor.path.laneSpacing *= 4;
-  s.actor.maxSteps = 0;
-  validateScenario(s, map, loaded.codebook);
+  const ScaledMars mars = loadScaledMars(4, 0);
   InProcessResult result;
-  for (auto _ : state) result = runInProcess(s, map, loaded.codebook, Framework::AbstractionSelection, 1);
-  report(state, result);
+  for (auto _ : state)
+    result = runInProcess(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook, Framework::AbstractionSelection, 1);
+  reportScaled(state, mars, result);
 }
 BENCHMARK(Map1024AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// 4096 x 4096 (k = 16), the first 1500 Actor steps.
+void Map4096AS(benchmark::State& state) {
+  const ScaledMars mars = loadScaledMars(16, 1500);
+  InProcessResult result;
+  for (auto _ : state)
+    result = runInProcess(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook, Framework::AbstractionSelection, 1);
+  reportScaled(state, mars, result);
+}
+BENCHMARK(Map4096AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
+// the Actor's decoder time per step, mean and p99.
+void DecoderHorizon(benchmark::State& state) {
+  const io::LoadedScenario loaded = io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
+                                                     {"sensor.horizon=" + std::to_string(state.range(0))});
+  InProcessResult result;
+  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  double sum = 0.0;
+  for (const StepRecord& step : result.steps) sum += step.decoderMs;
+  state.counters["horizon"] = static_cast<double>(state.range(0));
+  state.counters["steps"] = result.summary.steps;
+  state.counters["messages"] = result.summary.messages;
+  state.counters["decoder_mean_ms"] = result.steps.empty() ? 0.0 : sum / static_cast<double>(result.steps.size());
+  state.counters["decoder_p50_ms"] = result.summary.decoderMs.p50;
+  state.counters["decoder_p99_ms"] = result.summary.decoderMs.p99;
+}
+BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The same sequence of readings into the dense Kalman reference and the fast decoder: the
 // Actor's 11 x 11 window along a row, the Sensor's AS-like abstractions (a mix of the 16

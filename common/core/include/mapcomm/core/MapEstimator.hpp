@@ -108,7 +108,9 @@ class MapEstimator : public MapDecoder {
       valid = false;
       return *this;
     }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+    // Natural order: averages arrive in time order and overlap their neighbours in time, so M
+    // is nearly banded in that order; no fill-reducing ordering to recompute every step.
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
     bool valid = false;
   };
   Factor factor_;
