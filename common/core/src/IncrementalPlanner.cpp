@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -157,7 +156,9 @@ void IncrementalPlanner::computeShortestPath() {
     const Key top = heap_.front();
     const Key startKey = keyOf(start_);
     const bool startConsistent = rhs_[start] == g_[start];
-    if (!keyLess(top.primary, top.secondary, startKey.primary, startKey.secondary) && startConsistent) break;
+    // Cells with the start's key are settled too, so that no cell the path may enter is left
+    // inconsistent by a tie (D* Lite stops at the first key >= the start's).
+    if (keyLess(startKey.primary, startKey.secondary, top.primary, top.secondary) && startConsistent) break;
     const int u = top.cell;
     const std::size_t us = static_cast<std::size_t>(u);
     const Key current = keyOf(u);
@@ -193,7 +194,6 @@ PlanResult IncrementalPlanner::plan(const Cell& start, const Cell& goal) {
   if (!grid_.contains(start)) throw std::out_of_range("planner: start " + toString(start) + " is off the map");
   if (!grid_.contains(goal)) throw std::out_of_range("planner: goal " + toString(goal) + " is off the map");
   lastExpansions_ = 0;
-  const std::size_t changedCount = changed_.size();
   start_ = grid_.index(start);
   const int target = grid_.index(goal);
   if (target != goal_) {
@@ -213,32 +213,44 @@ PlanResult IncrementalPlanner::plan(const Cell& start, const Cell& goal) {
     changed_.clear();
   }
   computeShortestPath();
-  if (std::getenv("DBG_PLAN")) fprintf(stderr, "plan changed=%zu expansions=%lld heap=%zu\n", changedCount, lastExpansions_, heap_.size());
-
   PlanResult result;
-  if (g_[static_cast<std::size_t>(start_)] == kInfinity) return result;  // unreachable (not on a grid of finite costs)
+  if (extractPath(target, result)) return result;
+  // Not expected: rounding in the keys left a cell on the way inconsistent. A new search from
+  // the goal settles every cell it passes, so the path is then exact.
+  restart(target);
+  computeShortestPath();
+  if (!extractPath(target, result)) throw std::logic_error("planner: no path read off a complete search");
+  return result;
+}
+
+bool IncrementalPlanner::extractPath(int target, PlanResult& result) const {
+  result = PlanResult{};
+  if (g_[static_cast<std::size_t>(start_)] == kInfinity) return true;  // no path (not on a grid of finite costs)
   result.status = PlanStatus::Found;
   result.path.push_back(start_);
-  const std::size_t limit = static_cast<std::size_t>(grid_.cellCount());
   for (int u = start_; u != target;) {
     int next[4];
     const int n = neighbours(u, next);
     int best = -1;
     double bestValue = kInfinity;
+    bool bestSettled = false;
     for (int i = 0; i < n; ++i) {
       const std::size_t vs = static_cast<std::size_t>(next[i]);
       const double value = cost_[vs] + g_[vs];
-      if (value < bestValue) {
+      const bool settled = position_[vs] < 0;  // consistent: g is exact
+      if (value < bestValue || (value == bestValue && settled && !bestSettled)) {
         bestValue = value;
         best = next[i];
+        bestSettled = settled;
       }
     }
-    if (best < 0 || result.path.size() > limit) throw std::logic_error("planner: path extraction did not reach the goal");
+    // g falls by at least a per step along a path read off settled cells.
+    if (best < 0 || !bestSettled || !(g_[static_cast<std::size_t>(best)] < g_[static_cast<std::size_t>(u)])) return false;
     result.cost += cost_[static_cast<std::size_t>(best)];
     result.path.push_back(best);
     u = best;
   }
-  return result;
+  return true;
 }
 
 }  // namespace mapcomm

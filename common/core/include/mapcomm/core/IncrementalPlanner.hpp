@@ -58,6 +58,8 @@ class IncrementalPlanner {
   void updateVertex(int cell);  // recompute rhs(cell) from its neighbours, then requeue
   void requeue(int cell);       // in the queue iff inconsistent (g != rhs)
   void computeShortestPath();
+  /// Reads the path off g from start_ to `target`; false if it would enter an unsettled cell.
+  bool extractPath(int target, PlanResult& result) const;
   // The queue: a binary min-heap of keys with each cell's position in it, so that a cell's key
   // is updated in place and a cell that becomes consistent leaves the queue (D* Lite's U).
   void place(int cell);   // insert, or update the key of, `cell`
