@@ -18,6 +18,7 @@
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/Abstraction.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/core/IncrementalPlanner.hpp"
 #include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
@@ -135,7 +136,8 @@ void Map4096AS(benchmark::State& state) {
 BENCHMARK(Map4096AS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
-// the Actor's decoder time per step, mean and p99.
+// the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its
+// lawnmower leaves the map at step 358; see DecoderLongHistory.)
 void DecoderHorizon(benchmark::State& state) {
   const io::LoadedScenario loaded = io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
                                                      {"sensor.horizon=" + std::to_string(state.range(0))});
@@ -150,7 +152,56 @@ void DecoderHorizon(benchmark::State& state) {
   state.counters["decoder_p50_ms"] = result.summary.decoderMs.p50;
   state.counters["decoder_p99_ms"] = result.summary.decoderMs.p99;
 }
-BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The decoder over a long history: the Actor's decoder fed as in scenarios/timing (the 7 x 7
+// codebook, the Sensor's lawnmower with 30-cell lanes 7 apart, V^S = 1e-9 plus quantisation, the
+// Actor's 5 x 5 window 1e-9, trailing the Sensor by 40 steps over the cells it sensed), for
+// range(0) steps of abstractions, on a 512 x 512 map so that the lawnmower stays on it. The
+// timing scenario itself ends (the Actor reaches its goal) after ~230 steps. Per step: the
+// Actor's readings, the abstraction, update(). Mean, p99 and the mean of the last 100 steps.
+void DecoderLongHistory(benchmark::State& state) {
+  const int steps = static_cast<int>(state.range(0));
+  const GridShape grid{512, 512};
+  const Codebook book = Codebook::load(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/templates/sensor7x7-10.txt");
+  LawnmowerPath lanes;
+  lanes.laneDirection = "west";
+  lanes.shiftDirection = "south";
+  lanes.laneLength = 30;
+  lanes.laneSpacing = 7;
+  const std::vector<Cell> sensor = lawnmowerPositions(Cell{8, 400}, lanes, steps);
+  auto truth = [&](int j) { return 0.5 + 0.4 * std::sin(0.21 * (j / grid.cols)) * std::cos(0.17 * (j % grid.cols)); };
+  const double sensorVariance = 1e-9 + 1.0 / (4095.0 * 4095.0 * 12.0), actorVariance = 1e-9;
+  std::vector<double> ms;
+  for (auto _ : state) {
+    MapEstimator decoder(grid, 0.2);
+    ms.clear();
+    for (int t = 0; t < steps; ++t) {
+      const auto start = std::chrono::steady_clock::now();
+      const Cell actor = sensor[static_cast<std::size_t>(std::max(0, t - 40))];
+      for (int j : windowCells(grid, WindowShape{5, 5}, actor)) decoder.addDirect(j, truth(j), actorVariance);
+      const int theta = static_cast<int>((t * 7 + t / 5) % book.size());
+      for (const AbstractionRow& row : abstractionRows(grid, book, theta, sensor[static_cast<std::size_t>(t)])) {
+        double mean = 0.0;
+        for (int j : row.cells) mean += truth(j) / static_cast<double>(row.cells.size());
+        decoder.addAverage(row.cells, mean, sensorVariance);
+      }
+      benchmark::DoNotOptimize(decoder.update().size());
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    state.counters["averages"] = decoder.averageCount();
+  }
+  double sum = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    sum += ms[i];
+    if (i + 100 >= ms.size()) last += ms[i];
+  }
+  state.counters["steps"] = steps;
+  state.counters["decoder_mean_ms"] = sum / static_cast<double>(ms.size());
+  state.counters["decoder_last100_mean_ms"] = last / static_cast<double>(std::min<std::size_t>(100, ms.size()));
+  state.counters["decoder_p99_ms"] = percentiles(ms).p99;
+}
+BENCHMARK(DecoderLongHistory)->Arg(15)->Arg(150)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The same sequence of readings into the dense Kalman reference and the fast decoder: the
 // Actor's 11 x 11 window along a row, the Sensor's AS-like abstractions (a mix of the 16

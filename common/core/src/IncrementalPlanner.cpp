@@ -156,9 +156,12 @@ void IncrementalPlanner::computeShortestPath() {
     const Key top = heap_.front();
     const Key startKey = keyOf(start_);
     const bool startConsistent = rhs_[start] == g_[start];
-    // Cells with the start's key are settled too, so that no cell the path may enter is left
-    // inconsistent by a tie (D* Lite stops at the first key >= the start's).
-    if (keyLess(startKey.primary, startKey.secondary, top.primary, top.secondary) && startConsistent) break;
+    // Cells whose key ties with the start's, up to rounding, are settled too, so that no cell the
+    // path may enter is left inconsistent by a tie (D* Lite stops at the first key >= the
+    // start's; zero-estimate cells, c = a exactly, make exact ties common). Settling more cells
+    // in key order never harms.
+    const double margin = 1e-9 * std::max(1.0, startKey.primary);
+    if (top.primary > startKey.primary + margin && startConsistent) break;
     const int u = top.cell;
     const std::size_t us = static_cast<std::size_t>(u);
     const Key current = keyOf(u);

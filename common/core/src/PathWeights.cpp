@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 namespace mapcomm {
 
@@ -14,43 +13,45 @@ PathConverter::PathConverter(const GridShape& grid, double sigma) : grid_(grid) 
 }
 
 void PathConverter::setPath(const std::vector<int>& path) {
-  rowStart_.clear();
-  columns_.clear();
-  if (path.empty()) return;
-  std::vector<std::pair<int, int>> cells;  // (row, col)
-  cells.reserve(path.size());
-  for (int cell : path) cells.emplace_back(cell / grid_.cols, cell % grid_.cols);
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  firstRow_ = cells.front().first;
-  const int rows = cells.back().first - firstRow_ + 1;
-  rowStart_.assign(static_cast<std::size_t>(rows) + 1, 0);
-  for (const auto& [row, col] : cells) ++rowStart_[static_cast<std::size_t>(row - firstRow_) + 1];
-  for (std::size_t r = 1; r < rowStart_.size(); ++r) rowStart_[r] += rowStart_[r - 1];
-  for (const auto& cell : cells) columns_.push_back(cell.second);
+  rows_.resize(path.size());
+  cols_.resize(path.size());
+  step_ = 1.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    rows_[i] = path[i] / grid_.cols;
+    cols_[i] = path[i] % grid_.cols;
+    if (i > 0) {
+      const double dr = rows_[i] - rows_[i - 1], dc = cols_[i] - cols_[i - 1];
+      step_ = std::max(step_, std::sqrt(dr * dr + dc * dc));
+    }
+  }
 }
 
 double PathConverter::weight(int cell) const {
-  if (columns_.empty()) return 0.0;
-  const int row = cell / grid_.cols, col = cell % grid_.cols;
-  const int rows = static_cast<int>(rowStart_.size()) - 1;
-  long long best = std::numeric_limits<long long>::max();
-  // Rows at distance dr above and below; stop once dr^2 alone is no better than the best.
-  for (int dr = 0;; ++dr) {
-    const long long rowPart = static_cast<long long>(dr) * dr;
-    if (rowPart >= best) break;
-    const int candidates[2] = {row - dr - firstRow_, row + dr - firstRow_};
-    const bool above = candidates[0] >= 0 && candidates[0] < rows, below = dr > 0 && candidates[1] >= 0 && candidates[1] < rows;
-    if (candidates[0] < 0 && candidates[1] >= rows) break;  // both sides beyond the path's rows
-    for (int side = 0; side < 2; ++side) {
-      if (side == 0 ? !above : !below) continue;
-      const auto first = columns_.begin() + rowStart_[static_cast<std::size_t>(candidates[side])];
-      const auto last = columns_.begin() + rowStart_[static_cast<std::size_t>(candidates[side]) + 1];
-      const auto at = std::lower_bound(first, last, col);  // nearest columns: *at and the one before
-      if (at != last) best = std::min(best, rowPart + static_cast<long long>(*at - col) * (*at - col));
-      if (at != first) best = std::min(best, rowPart + static_cast<long long>(col - *(at - 1)) * (col - *(at - 1)));
+  if (rows_.empty()) return 0.0;
+  const long long row = cell / grid_.cols, col = cell % grid_.cols;
+  auto squaredDistance = [&](std::size_t i) {
+    const long long dr = rows_[i] - row, dc = cols_[i] - col;
+    return dr * dr + dc * dc;
+  };
+  // Start from the path cell nearest to the previous query (queries come in runs of
+  // neighbouring cells), so that the bound below prunes from the first step.
+  std::size_t nearest = std::min(hint_, rows_.size() - 1);
+  long long best = squaredDistance(nearest);
+  double bestDistance = std::sqrt(static_cast<double>(best));
+  for (std::size_t i = 0; i < rows_.size();) {
+    const long long d2 = squaredDistance(i);
+    const double d = std::sqrt(static_cast<double>(d2));
+    if (d2 < best) {
+      best = d2;
+      bestDistance = d;
+      nearest = i;
     }
+    // Path cells i + 1 .. i + k with k * step <= d - bestDistance are no nearer than the best:
+    // skip to i + k (the margin covers the rounding of the square roots).
+    const double k = (d - bestDistance) / step_ - 1e-9;
+    i += k >= 2.0 ? static_cast<std::size_t>(k) : 1;
   }
+  hint_ = nearest;
   return std::exp(-static_cast<double>(best) * scale_);
 }
 
