@@ -5,6 +5,7 @@ add_library(mapcomm_core
   core/src/BitPacking.cpp
   core/src/Codebook.cpp
   core/src/Encoder.cpp
+  core/src/EnvelopeLdlt.cpp
   core/src/GridMap.cpp
   core/src/IncrementalPlanner.cpp
   core/src/InProcessRun.cpp

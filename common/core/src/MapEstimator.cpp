@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace mapcomm {
 namespace {
@@ -47,11 +48,6 @@ void MapEstimator::markForReport(int slot) {
   reportCandidates_.push_back(slot);
 }
 
-double& MapEstimator::mEntry(int p, int q) {
-  if (p > q) std::swap(p, q);
-  return mUpper_[static_cast<std::size_t>(p)][q];
-}
-
 void MapEstimator::addDirect(int cell, double value, double variance, int count) {
   if (!(variance > 0.0)) throw std::invalid_argument("measurement variance must be positive");
   if (cell < 0 || cell >= grid_.cellCount()) throw std::out_of_range("cell index off the map");
@@ -65,8 +61,7 @@ void MapEstimator::addDirect(int cell, double value, double variance, int count)
     // M = C^-1 + U^T D^-1 U: every pair of averages through this cell sees 1/D_j change.
     const double change = 1.0 / newPrecision - 1.0 / oldPrecision;
     for (std::size_t a = 0; a < cols.size(); ++a)
-      for (std::size_t b = a; b < cols.size(); ++b) mEntry(cols[a], cols[b]) += change;
-    factorDirty_ = true;
+      for (std::size_t b = a; b < cols.size(); ++b) m_.entry(cols[a], cols[b]) += change;
   }
   precision_[j] = newPrecision;
   information_[j] += count * value / variance;
@@ -88,7 +83,14 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
   const int q = static_cast<int>(columns_.size());
   Column column{{}, s * s * variance};
   column.slots.reserve(cells.size());
-  mUpper_.emplace_back();
+  // M's new row q couples to every earlier average sharing a cell; the earliest bounds its envelope.
+  int first = q;
+  for (int cell : cells) {
+    const int slot = slotOf_[static_cast<std::size_t>(cell)];
+    if (slot >= 0 && !columnsThrough_[static_cast<std::size_t>(slot)].empty())
+      first = std::min(first, columnsThrough_[static_cast<std::size_t>(slot)].front());
+  }
+  m_.appendRow(first);
   double diagonal = s * s * variance;
   for (int cell : cells) {
     const int slot = slotFor(cell);
@@ -98,29 +100,14 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
     diagonal += inverse;
     std::vector<int>& cols = columnsThrough_[j];
     if (cols.empty()) supportSlots_.push_back(slot);
-    for (int p : cols) mEntry(p, q) += inverse;
+    for (int p : cols) m_.entry(p, q) += inverse;
     cols.push_back(q);
     // eta += a o / V with a = (1/s) 1_S.
     information_[j] += value / (s * variance);
   }
   columns_.push_back(std::move(column));
-  mEntry(q, q) += diagonal;
-  factorDirty_ = true;
+  m_.entry(q, q) += diagonal;
   meanDirty_ = true;
-}
-
-void MapEstimator::factorise() {
-  if (!factorDirty_ && factor_.valid) return;
-  const int m = static_cast<int>(columns_.size());
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (int p = 0; p < m; ++p)
-    for (const auto& entry : mUpper_[static_cast<std::size_t>(p)]) triplets.emplace_back(entry.first, p, entry.second);
-  Eigen::SparseMatrix<double> matrix(m, m);
-  matrix.setFromTriplets(triplets.begin(), triplets.end());  // lower triangle (row >= col)
-  factor_.ldlt.compute(matrix);
-  if (factor_.ldlt.info() != Eigen::Success) throw std::runtime_error("decoder: factorisation of M failed");
-  factor_.valid = true;
-  factorDirty_ = false;
 }
 
 void MapEstimator::solve() {
@@ -131,7 +118,7 @@ void MapEstimator::solve() {
   }
   changedDirect_.clear();
   if (!columns_.empty()) {
-    factorise();
+    m_.factorise();
     // x = y - D^-1 U M^-1 U^T y, with y = D^-1 eta.
     Eigen::VectorXd z(static_cast<Eigen::Index>(columns_.size()));
     for (std::size_t p = 0; p < columns_.size(); ++p) {
@@ -140,7 +127,8 @@ void MapEstimator::solve() {
         sum += information_[static_cast<std::size_t>(slot)] / precision_[static_cast<std::size_t>(slot)];
       z[static_cast<Eigen::Index>(p)] = sum;
     }
-    const Eigen::VectorXd w = factor_.ldlt.solve(z);
+    m_.solveInPlace(z);
+    const Eigen::VectorXd& w = z;
     for (int slot : supportSlots_) {
       const std::size_t j = static_cast<std::size_t>(slot);
       double sum = 0.0;
@@ -193,7 +181,7 @@ Eigen::MatrixXd MapEstimator::covarianceBlock(const std::vector<int>& cells) {
   for (int slot : slots)
     if (slot >= 0) cols.insert(cols.end(), columnsThrough_[static_cast<std::size_t>(slot)].begin(), columnsThrough_[static_cast<std::size_t>(slot)].end());
   if (cols.empty()) return block;
-  factorise();
+  m_.factorise();
   std::sort(cols.begin(), cols.end());
   cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
   const Eigen::Index k = static_cast<Eigen::Index>(cols.size());
@@ -210,7 +198,8 @@ Eigen::MatrixXd MapEstimator::covarianceBlock(const std::vector<int>& cells) {
   const Eigen::Index m = static_cast<Eigen::Index>(columns_.size());
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m, k);
   for (Eigen::Index i = 0; i < k; ++i) unit(cols[static_cast<std::size_t>(i)], i) = 1.0;
-  const Eigen::MatrixXd inverseColumns = factor_.ldlt.solve(unit);
+  m_.solveInPlace(unit);
+  const Eigen::MatrixXd& inverseColumns = unit;
   Eigen::MatrixXd inverseBlock(k, k);
   for (Eigen::Index i = 0; i < k; ++i) inverseBlock.row(i) = inverseColumns.row(cols[static_cast<std::size_t>(i)]);
   block.noalias() -= f.transpose() * (inverseBlock * f);
@@ -233,7 +222,7 @@ MapEstimator::SparseRows MapEstimator::covarianceTimes(const std::vector<int>& c
     out.values = std::move(scaled);
     return out;
   }
-  factorise();
+  m_.factorise();
   // T = U^T D^-1 Delta; W = M^-1 T; result = D^-1 Delta - D^-1 U W.
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(columns_.size()), rhs);
   for (std::size_t a = 0; a < cells.size(); ++a) {
@@ -241,7 +230,8 @@ MapEstimator::SparseRows MapEstimator::covarianceTimes(const std::vector<int>& c
     if (slot < 0) continue;
     for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) t.row(p) += scaled.row(static_cast<Eigen::Index>(a));
   }
-  const Eigen::MatrixXd w = factor_.ldlt.solve(t);
+  m_.solveInPlace(t);
+  const Eigen::MatrixXd& w = t;
   // Rows: `cells` first, then the remaining support cells.
   std::unordered_map<int, Eigen::Index> rowOfSlot;
   rowOfSlot.reserve(cells.size());

@@ -7,7 +7,9 @@
 // The posterior information matrix is Lambda = D + U C U^T with D diagonal (prior plus all
 // direct readings), U's columns the indicator vectors 1_S of the non-singleton averages and
 // C = diag(1 / (|S|^2 V)). By Woodbury, Lambda^-1 = D^-1 - D^-1 U M^-1 U^T D^-1 with the
-// m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages).
+// m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages), kept in the averages'
+// arrival order with its LDL^T factor (EnvelopeLdlt): a step refactorises only the rows of the
+// averages its readings touch and those after them.
 //
 // Storage: 4 bytes per map cell (the cell's slot, or "untouched": still at the prior), and per
 // touched cell its D, eta and mean (bytesPerCell() reports the per-map-cell part). A step's work
@@ -15,10 +17,10 @@
 //
 // The Kalman form of the paper, applied measurement by measurement, gives the same posterior
 // (tests/DecoderTest.cpp checks this against a dense reference to 1e-9).
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <unordered_map>
+#include <Eigen/Dense>
 #include <vector>
+
+#include "mapcomm/core/EnvelopeLdlt.hpp"
 
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/MapDecoder.hpp"
@@ -76,9 +78,7 @@ class MapEstimator : public MapDecoder {
     double inverseWeight;    // C^-1 = |S|^2 V
   };
   int slotFor(int cell);  // the cell's slot, created at the prior if untouched
-  void factorise();
   void solve();
-  double& mEntry(int p, int q);  // upper triangle, p <= q
   void markForReport(int slot);
 
   GridShape grid_;
@@ -99,22 +99,7 @@ class MapEstimator : public MapDecoder {
   int reportRound_ = 1;
   std::vector<int> changedCells_;    // update()'s answer
   std::vector<Column> columns_;
-  std::vector<std::unordered_map<int, double>> mUpper_;  // M, upper triangle by row
-  // The factorisation of M, a cache: a copied estimator refactorises on first use.
-  struct Factor {
-    Factor() = default;
-    Factor(const Factor&) {}
-    Factor& operator=(const Factor&) {
-      valid = false;
-      return *this;
-    }
-    // Natural order: averages arrive in time order and overlap their neighbours in time, so M
-    // is nearly banded in that order; no fill-reducing ordering to recompute every step.
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
-    bool valid = false;
-  };
-  Factor factor_;
-  bool factorDirty_ = false;
+  EnvelopeLdlt m_;  // M and its factorisation
   bool meanDirty_ = false;
 };
 
