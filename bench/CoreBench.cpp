@@ -8,6 +8,7 @@
 // Run one filter per process: peak_rss_mb is the process's peak (getrusage).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <unistd.h>
 
@@ -48,11 +49,107 @@ void report(benchmark::State& state, const InProcessResult& r) {
   state.counters["peak_rss_mb"] = peakRssMb();
 }
 
+// This thread's CPU time, ms: per-step figures that preemption on a loaded machine does not
+// inflate (the steps' own figures, decoder_p99_ms etc., are wall-clock, as in steps.csv).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+// The Actor's decoder with the CPU time of every call counted.
+class CpuTimedDecoder : public MapDecoder {
+ public:
+  explicit CpuTimedDecoder(std::unique_ptr<MapDecoder> inner) : inner_(std::move(inner)) {}
+  void addDirect(int cell, double value, double variance, int count) override {
+    const double t = threadCpuMs();
+    inner_->addDirect(cell, value, variance, count);
+    pendingMs += threadCpuMs() - t;
+  }
+  void addAverage(const std::vector<int>& cells, double value, double variance) override {
+    const double t = threadCpuMs();
+    inner_->addAverage(cells, value, variance);
+    pendingMs += threadCpuMs() - t;
+  }
+  const std::vector<int>& update() override {
+    const double t = threadCpuMs();
+    const std::vector<int>& changed = inner_->update();
+    lastUpdateMs = threadCpuMs() - t;
+    pendingMs += lastUpdateMs;
+    return changed;
+  }
+  double projectedMeanAt(int cell) const override { return inner_->projectedMeanAt(cell); }
+  int cellCount() const override { return inner_->cellCount(); }
+  double pendingMs = 0.0, lastUpdateMs = 0.0;
+
+ private:
+  std::unique_ptr<MapDecoder> inner_;
+};
+
+// runInProcess's loop (AS) with CPU times per step: the decoder's calls, the Sensor's respond()
+// (the encoder) and the Actor's endStep() less its decoder update (the planner).
+struct CpuTimedRun {
+  InProcessResult result;
+  Percentiles decoder, encoder, planner;
+  double firstPlanMs = 0.0;
+};
+CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook) {
+  CpuTimedDecoder* timed = nullptr;
+  const DecoderFactory factory = [&timed](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
+    auto decoder = std::make_unique<CpuTimedDecoder>(std::make_unique<MapEstimator>(grid, prior));
+    timed = decoder.get();
+    return decoder;
+  };
+  CpuTimedRun run;
+  double t = threadCpuMs();
+  ActorAgent actor(scenario, map, &codebook, Framework::AbstractionSelection, 1, factory);
+  run.firstPlanMs = threadCpuMs() - t;
+  SensorAgent sensor(scenario, map, codebook, Framework::AbstractionSelection, 1);
+  std::vector<double> decoderMs, encoderMs, plannerMs;
+  while (!actor.done()) {
+    const PlanPacket plan = actor.beginStep();
+    double encoder = 0.0, wallEncoder = 0.0;
+    if (plan.step < static_cast<std::uint32_t>(sensor.horizon())) {
+      t = threadCpuMs();
+      const AbstractionPacket packet = sensor.respond(plan);
+      encoder = threadCpuMs() - t;
+      wallEncoder = sensor.lastEncoderMs();
+      if (actor.applyAbstraction(packet)) throw std::logic_error("abstraction rejected");
+    }
+    t = threadCpuMs();
+    StepRecord record = actor.endStep();
+    const double endStep = threadCpuMs() - t;
+    record.encoderMs = wallEncoder;
+    run.result.steps.push_back(record);
+    decoderMs.push_back(timed->pendingMs);
+    plannerMs.push_back(endStep - timed->lastUpdateMs);
+    encoderMs.push_back(encoder);
+    timed->pendingMs = 0.0;
+  }
+  run.result.summary = summarise(run.result.steps, "as", 1, actor.reachedGoal(), actor.accumulatedCost());
+  run.result.firstPlanMs = actor.firstPlanMs();
+  run.decoder = percentiles(decoderMs);
+  run.encoder = percentiles(encoderMs);
+  run.planner = percentiles(plannerMs);
+  return run;
+}
+
+void reportCpu(benchmark::State& state, const CpuTimedRun& run) {
+  state.counters["cpu_decoder_p50_ms"] = run.decoder.p50;
+  state.counters["cpu_decoder_p99_ms"] = run.decoder.p99;
+  state.counters["cpu_encoder_p50_ms"] = run.encoder.p50;
+  state.counters["cpu_encoder_p99_ms"] = run.encoder.p99;
+  state.counters["cpu_planner_p50_ms"] = run.planner.p50;
+  state.counters["cpu_planner_p99_ms"] = run.planner.p99;
+  state.counters["cpu_first_plan_ms"] = run.firstPlanMs;
+}
+
 void MarsScenarioAS(benchmark::State& state) {
   const io::LoadedScenario loaded = io::loadScenario(kMars);
-  InProcessResult result;
-  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
-  report(state, result);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(loaded.scenario, loaded.map, loaded.codebook);
+  report(state, run.result);
+  reportCpu(state, run);
 }
 BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
@@ -118,20 +215,20 @@ void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProce
 // 1024 x 1024 (k = 4), the whole run.
 void Map1024AS(benchmark::State& state) {
   const ScaledMars mars = loadScaledMars(4, 0);
-  InProcessResult result;
-  for (auto _ : state)
-    result = runInProcess(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook, Framework::AbstractionSelection, 1);
-  reportScaled(state, mars, result);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
+  reportScaled(state, mars, run.result);
+  reportCpu(state, run);
 }
 BENCHMARK(Map1024AS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // 4096 x 4096 (k = 16), the first 1500 Actor steps.
 void Map4096AS(benchmark::State& state) {
   const ScaledMars mars = loadScaledMars(16, 1500);
-  InProcessResult result;
-  for (auto _ : state)
-    result = runInProcess(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook, Framework::AbstractionSelection, 1);
-  reportScaled(state, mars, result);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
+  reportScaled(state, mars, run.result);
+  reportCpu(state, run);
 }
 BENCHMARK(Map4096AS)->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -10,9 +10,11 @@
 // a * (Manhattan distance to the start): every cell costs at least a, so it is consistent.
 //
 // Tie-breaking (deterministic, but not PathPlanner's): the path is read off from the start by
-// entering, at each cell, the neighbour with the smallest c(v) + g(v); equal values go to the
-// first of up, down, left, right. So the path may differ from PathPlanner's among equal-cost
-// paths. A goal move discards the search and starts a new one from the new goal.
+// entering, at each cell, the neighbour with the smallest c(v) + g(v); equal values go to a
+// settled (consistent) cell, then to the first of up, down, left, right. So the path may differ
+// from PathPlanner's among equal-cost paths (the Mars AS run changes: see the perf report). A
+// goal move discards the search and starts a new one from the new goal. Should a path ever read
+// off an unsettled cell (rounding in the keys), plan() searches afresh from the goal.
 #include <cstdint>
 #include <vector>
 

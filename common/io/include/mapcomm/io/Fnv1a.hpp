@@ -1,7 +1,7 @@
 #pragma once
 // FNV-1a, 64 bits: the scenario hash both robots compare in the handshake (ScenarioLoader).
-// One multiply per byte: about 0.2 s for a 4096 x 4096 map of doubles (128 MiB) here, measured
-// by bench/CoreBench.cpp (MapLoad4096).
+// One multiply per byte: a 4096 x 4096 map of doubles (128 MiB) takes a few tenths of a second
+// here (bench/CoreBench.cpp, Map4096AS, counter map_hash_ms).
 #include <cstddef>
 #include <cstdint>
 #include <string>
