@@ -123,7 +123,7 @@ CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Code
     run.result.steps.push_back(record);
     decoderMs.push_back(timed->pendingMs);
     plannerMs.push_back(endStep - timed->lastUpdateMs);
-    encoderMs.push_back(encoder);
+    if (record.informed) encoderMs.push_back(encoder);  // as the summary: steps with an abstraction
     timed->pendingMs = 0.0;
   }
   run.result.summary = summarise(run.result.steps, "as", 1, actor.reachedGoal(), actor.accumulatedCost());
