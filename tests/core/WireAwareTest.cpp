@@ -2,6 +2,7 @@
 // wire is free and one step apart, and its wire formats round-trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "TinyScenario.hpp"
@@ -32,8 +33,8 @@ WireAwareChoice bruteForce(const EncoderChoice& as, const EncoderParams& e, cons
   for (std::size_t t = 0; t < as.costs.size(); ++t)
     for (int k = 1; k <= kMax; ++k) {
       const double residual = as.costs[t] - e.lambdaPerCell * as.sentCells[t];
-      const double c = residual + e.lambdaPerCell / b.value * (b.index + as.sentCells[t] * b.value) + delta * (k - 1) / 2.0 +
-                       e.lambdaPerCell / b.value * (e.messageBits + gammaBits(k)) / k;
+      const double c = residual + e.lambdaPerCell / b.value * (b.index + as.sentCells[t] * b.value + gammaBits(k)) +
+                       delta * (k - 1) / 2.0 + e.lambdaPerCell / b.value * e.messageBits / k;
       if (c < best.cost - 1e-15) best = WireAwareChoice{static_cast<int>(t), k, c};
     }
   return best;
@@ -86,7 +87,9 @@ TEST(WireAwareEncoderTest, FreeWireIsAsChoiceEveryStep) {
       residuals.push_back(std::uniform_real_distribution<double>(0, 1)(rng));
       cells.push_back(1 + static_cast<int>(rng() % 100));
     }
-    const EncoderChoice as = asChoice(residuals, cells, 2.0, e.lambdaPerCell);
+    // Delta from large down to exactly 0 (nothing to gain now): still AS, every step.
+    const double best = *std::min_element(residuals.begin(), residuals.end());
+    const EncoderChoice as = asChoice(residuals, cells, trial % 2 ? best : 2.0, e.lambdaPerCell);
     int asTheta = 0;
     for (std::size_t t = 1; t < as.costs.size(); ++t)
       if (as.costs[t] < as.costs[static_cast<std::size_t>(asTheta)]) asTheta = static_cast<int>(t);

@@ -23,8 +23,8 @@ WireAwareChoice selectWireAware(const EncoderChoice& as, const EncoderParams& en
   for (std::size_t theta = 0; theta < templates; ++theta) {
     const double payloadBits = bits.index + static_cast<double>(as.sentCells[theta]) * bits.value;
     for (int k = 1; k <= maxInterval; ++k) {
-      const double cost = residual[theta] + lambdaPerBit * payloadBits + delta * (k - 1) / 2.0 +
-                          lambdaPerBit * (encoder.messageBits + gammaBits(static_cast<std::uint32_t>(k))) / k;
+      const double cost = residual[theta] + lambdaPerBit * (payloadBits + gammaBits(static_cast<std::uint32_t>(k))) +
+                          delta * (k - 1) / 2.0 + lambdaPerBit * encoder.messageBits / k;
       if (cost < best.cost) best = WireAwareChoice{static_cast<int>(theta), k, cost};
     }
   }

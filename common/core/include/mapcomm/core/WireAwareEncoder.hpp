@@ -6,14 +6,15 @@
 // Delta = E(nothing sent) - min_theta E(theta), the error one exchange removes now, the Sensor
 // minimises the average cost per step of a cycle of k steps:
 //
-//   C(theta, k) = E(theta) + (lambda / n_m) b(theta) + Delta (k - 1) / 2 + (lambda / n_m) (H + gamma(k)) / k
+//   C(theta, k) = E(theta) + (lambda / n_m) (b(theta) + gamma(k)) + Delta (k - 1) / 2 + (lambda / n_m) H / k
 //
-//   - E(theta) + (lambda / n_m) b(theta): eq. 11 itself (lambda per cell is lambda / n_m per bit of
-//     the payload b(theta) = n_a + k(theta) n_m): what the message is worth for what it carries;
+//   - E(theta) + (lambda / n_m) (b(theta) + gamma(k)): eq. 11 itself (lambda per cell is lambda / n_m
+//     per bit of the payload b(theta) = n_a + k(theta) n_m), plus the Elias-gamma code of k that
+//     the payload also carries: what the message is worth for what it carries;
 //   - Delta (k - 1) / 2: the mismatch of the windows the Sensor sees meanwhile and does not send,
 //     growing by about Delta per step and repaired at the next exchange (its mean over the cycle);
-//   - (lambda / n_m)(H + gamma(k)) / k: the message's wire overhead H (encoder.message_bits) and the
-//     Elias-gamma code of k, paid once per cycle of k steps.
+//   - (lambda / n_m) H / k: the message's wire overhead H (encoder.message_bits), paid once per
+//     cycle of k steps.
 // theta is then AS's choice (eq. 11 does not depend on k), and k trades the overhead against the
 // delay: far from the Actor's path (Delta ~ 0) the exchanges thin out to every k_max steps; where
 // the window matters (Delta large) they happen every step. With H = 0 this is exactly AS (k = 1).
