@@ -404,11 +404,7 @@ ReceiveStatus DdsSession::receiveAbstraction(AbstractionPacket& out, const Wait&
   msg::Abstraction sample;
   const ReceiveCode code = impl_->take(Topic::Abstraction, sample, wait, "receiveAbstraction",
                                        [this](const msg::Abstraction& s, const GuidPrefix_t& sender) {
-                                         if (impl_->partner && (sender != *impl_->partner || s.session() != impl_->session)) {
-                                           ++impl_->foreign;
-                                           return false;
-                                         }
-                                         return true;
+                                         return impl_->fromPartner(s.session(), sender);
                                        });
   if (code != ReceiveCode::Ok) return {code, {}};
   impl_->lastReceivedAbstraction = serializedSize(sample);
@@ -421,11 +417,7 @@ ReceiveStatus DdsSession::receivePlan(PlanFrame& out, const Wait& wait) {
   msg::Plan sample;
   const ReceiveCode code = impl_->take(Topic::Plan, sample, wait, "receivePlan",
                                        [this](const msg::Plan& s, const GuidPrefix_t& sender) {
-                                         if (impl_->partner && (sender != *impl_->partner || s.session() != impl_->session)) {
-                                           ++impl_->foreign;
-                                           return false;
-                                         }
-                                         return true;
+                                         return impl_->fromPartner(s.session(), sender);
                                        });
   if (code != ReceiveCode::Ok) return {code, {}};
   std::uint32_t session = 0;

@@ -65,6 +65,14 @@ struct DdsSession::Impl {
   template <typename Sample, typename Accept>
   ReceiveCode take(Topic topic, Sample& sample, const Wait& wait, const char* operation, Accept accept);
 
+  // A data sample is the partner's if it carries the pair's session id and comes from the
+  // partner's participant (before bindPartner: any sample); others are counted as foreign.
+  bool fromPartner(std::uint32_t sampleSession, const GuidPrefix_t& sender) {
+    if (!partner || (sender == *partner && sampleSession == session)) return true;
+    ++foreign;
+    return false;
+  }
+
   bool waitForWriters(const Wait& wait, const std::function<bool(const std::set<GUID_t>&)>& done);
 
   Role role;
