@@ -7,6 +7,14 @@ source "$(dirname "$0")/common.sh"
 if [ "$(id -u)" != 0 ]; then echo "SKIP: needs root for a private network namespace"; exit 77; fi
 for tool in unshare nft ip; do command -v $tool > /dev/null || { echo "SKIP: needs $tool"; exit 77; }; done
 "$BIN/mapcomm-simulate" "$SCENARIO" --framework as --seed 3 --out "$WORK/ref" > /dev/null
+# Discovery on a lossy link: the default profile announces a participant once (and every 10 s);
+# at 50 % loss that can miss the 30 s handshake. This test is about the run, so it announces more
+# often (config/dds/README.md, "Lossy links"); everything else is the default profile.
+SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
+sed -e 's|<count>1</count>|<count>20</count>|' -e 's|<sec>10</sec>|<sec>1</sec>|' \
+  "$SOURCE/config/dds/loopback.xml" > "$WORK/lossy.xml"
+grep -q '<count>20</count>' "$WORK/lossy.xml" || fail "could not derive the lossy-link profile"
+export MAPCOMM_DDS_PROFILE=$WORK/lossy.xml
 for loss in 20 50; do
   # Inside the namespace: loopback up, then drop LOSS % of UDP datagrams on input, at random.
   timeout 240 unshare -n bash -c "
