@@ -178,20 +178,35 @@ TEST_F(DdsSessionTest, SamplesOfAnotherSessionOrParticipantAreDroppedAndCounted)
   DdsSession intruder(Role::Sensor, loopbackConfig());
   ASSERT_TRUE(sensor.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
   ASSERT_TRUE(intruder.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
-  actor.bindPartner(sensor.participantKey(), 41);
+  // First prove both paths (a writer's match does not mean the reader has matched it yet): the
+  // Actor takes one sample from each, bound to it in turn.
+  AbstractionPacket got;
+  intruder.bindPartner(actor.participantKey(), 41);
+  for (DdsSession* from : {&intruder, &sensor}) {
+    actor.bindPartner(from->participantKey(), 41);
+    from->bindPartner(actor.participantKey(), 41);
+    bool arrived = false;
+    for (int attempt = 0; attempt < 50 && !arrived; ++attempt) {
+      from->sendAbstraction(abstraction(0, 3));
+      arrived = actor.receiveAbstraction(got, within(100ms)).ok();
+    }
+    ASSERT_TRUE(arrived);
+    while (actor.receiveAbstraction(got, within(200ms)).ok()) {
+    }
+  }
+  const int before = actor.foreignSamples();
   sensor.bindPartner(actor.participantKey(), 40);  // another session id
   intruder.bindPartner(actor.participantKey(), 41);  // the right id, the wrong participant
   sensor.sendAbstraction(abstraction(1, 3));
   intruder.sendAbstraction(abstraction(2, 3));
   sensor.bindPartner(actor.participantKey(), 41);
   sensor.sendAbstraction(abstraction(3, 3));
-  AbstractionPacket got;
   const ReceiveStatus status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.step, 3u);
   // Samples of different writers may arrive in any order: drain, then count.
   EXPECT_EQ(actor.receiveAbstraction(got, within(500ms)).code, ReceiveCode::Timeout);
-  EXPECT_EQ(actor.foreignSamples(), 2);
+  EXPECT_EQ(actor.foreignSamples() - before, 2);
 }
 
 TEST_F(DdsSessionTest, MalformedHellosAreReportedAndConsumed) {
