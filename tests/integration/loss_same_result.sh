@@ -21,7 +21,7 @@ for loss in 20 50; do
     ip link set lo up
     nft add table inet lossy && nft add chain inet lossy input '{ type filter hook input priority 0; }' &&
     nft add rule inet lossy input meta l4proto udp numgen random mod 100 lt $loss counter drop
-    '$BIN/mapcomm-run' '$SCENARIO' --framework as --seed 3 --out '$WORK/loss$loss' --timeout 200 --set channel.timeout=10
+    '$BIN/mapcomm-run' '$SCENARIO' --framework as --seed 3 --out '$WORK/loss$loss' --timeout 200 --handshake-timeout 120 --set channel.timeout=10
     rc=\$?
     nft list table inet lossy > '$WORK/loss$loss.nft'
     exit \$rc" > "$WORK/run$loss.log" 2>&1 || { cat "$WORK/run$loss.log"; fail "run at $loss % loss"; }

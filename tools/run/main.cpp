@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"mapcomm-run: run the Actor and the Sensor as two processes over DDS on this host"};
   std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session, security;
   int waitForReaders = 1;
+  double handshakeTimeoutSeconds = 0;
   long long seed = 1;
   double timeoutSeconds = 900;
   int viewPort = 0, viewStepMs = 0;
@@ -122,6 +123,8 @@ int main(int argc, char** argv) {
   cli.add_option("--session", session,
                  "session name both programs pair on (default: one drawn at random, so that runs sharing a DDS "
                  "domain never pair across)");
+  cli.add_option("--handshake-timeout", handshakeTimeoutSeconds,
+                 "seconds both programs wait for their peer at start-up (default: the programs' own, 30)");
   cli.add_option("--wait-for-readers", waitForReaders,
                  "the Sensor waits until the abstraction topic has N readers before its first abstraction: the "
                  "Actor plus N-1 monitors or recorders");
@@ -149,6 +152,10 @@ int main(int argc, char** argv) {
     }
     if (session.empty()) session = "run-" + std::to_string(getpid()) + "-" + std::to_string(std::random_device{}());
     common.insert(common.end(), {"--session", session});
+    if (handshakeTimeoutSeconds != 0) {
+      if (!(handshakeTimeoutSeconds > 0)) throw std::invalid_argument("--handshake-timeout must be positive");
+      common.insert(common.end(), {"--handshake-timeout", std::to_string(handshakeTimeoutSeconds)});
+    }
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
 
