@@ -105,6 +105,36 @@ std::string writeTempProfile(const std::string& name, const std::string& xml) {
   return path;
 }
 
+// A loopback-only profile file (UDPv4 on 127.0.0.1, no builtin transports, no multicast), with
+// the initial peer 127.0.0.1 or none, and `topicProfiles` after the participant profile.
+std::string writeLoopbackProfile(const std::string& name, bool initialPeer, const std::string& topicProfiles = "") {
+  const std::string peer =
+      initialPeer ? "\n          <initialPeersList><locator><udpv4><address>127.0.0.1</address></udpv4></locator></initialPeersList>" : "";
+  return writeTempProfile(name, R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>test_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="mapcomm_participant">
+      <rtps>
+        <userTransports><transport_id>test_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList><locator><udpv4/></locator></metatrafficUnicastLocatorList>)" +
+                                     peer + R"(
+        </builtin>
+      </rtps>
+    </participant>
+)" + topicProfiles + R"(  </profiles>
+</dds>
+)");
+}
+
 }  // namespace
 
 TEST_F(DdsSessionTest, ActorAndSensorExchangeHelloPlansAndAbstractions) {
@@ -256,28 +286,7 @@ TEST_F(DdsSessionTest, RoleDecidesWhichEndpointsExist) {
 TEST_F(DdsSessionTest, InitialPeersAreAddedProgrammatically) {
   // Loopback-only transport with no initial peers and no multicast: the participants can only
   // find each other through the peers DdsSession adds from DdsConfig::initialPeers.
-  const std::string path = writeTempProfile("nopeers", R"(<?xml version="1.0" encoding="UTF-8" ?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <profiles>
-    <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>nopeers_udp</transport_id>
-        <type>UDPv4</type>
-        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
-      </transport_descriptor>
-    </transport_descriptors>
-    <participant profile_name="mapcomm_participant">
-      <rtps>
-        <userTransports><transport_id>nopeers_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
-          <metatrafficUnicastLocatorList><locator><udpv4/></locator></metatrafficUnicastLocatorList>
-        </builtin>
-      </rtps>
-    </participant>
-  </profiles>
-</dds>
-)");
+  const std::string path = writeLoopbackProfile("nopeers", false);
   SKIP_IF_PROFILE_LOADED_OTHER_THAN(path);
   DdsConfig config;
   config.domain = testDomain();
@@ -427,31 +436,9 @@ TEST_F(DdsSessionTest, ShmProfileExchanges) {
 // A topic's QoS comes from the profile named after it: here the abstraction reader asks for
 // RELIABLE while the writer keeps the built-in BEST_EFFORT, so the two cannot match.
 TEST_F(DdsSessionTest, TopicProfilesSetTheQos) {
-  const std::string path = writeTempProfile("topicqos", R"(<?xml version="1.0" encoding="UTF-8" ?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <profiles>
-    <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>topicqos_udp</transport_id>
-        <type>UDPv4</type>
-        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
-      </transport_descriptor>
-    </transport_descriptors>
-    <participant profile_name="mapcomm_participant">
-      <rtps>
-        <userTransports><transport_id>topicqos_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
-          <metatrafficUnicastLocatorList><locator><udpv4/></locator></metatrafficUnicastLocatorList>
-          <initialPeersList><locator><udpv4><address>127.0.0.1</address></udpv4></locator></initialPeersList>
-        </builtin>
-      </rtps>
-    </participant>
-    <data_reader profile_name="mapcomm_abstraction">
+  const std::string path = writeLoopbackProfile("topicqos", true, R"(    <data_reader profile_name="mapcomm_abstraction">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_reader>
-  </profiles>
-</dds>
 )");
   SKIP_IF_PROFILE_LOADED_OTHER_THAN(path);
   DdsConfig config = loopbackConfig();

@@ -59,8 +59,10 @@ struct EncoderParams {
   // ASW only (docs/asw.md):
   int maxInterval = 8;          // k_max >= 1: most steps from one exchange to the next
   double messageBits = kDefaultMessageBits;  // H >= 0: wire bits every exchange costs beyond its payload
-  /// Measured per-exchange overhead of the default profile (bench/payload, docs/results/payload):
-  /// the plan and the abstraction datagram of one exchange minus their bit-packed contents.
+  /// The per-exchange overhead of the default profile: its plan and abstraction datagrams' fixed
+  /// headers, 2 x (28 IPv4/UDP + 20 RTPS + 16 INFO_DST + 12 INFO_TS + 24 DATA + 16 CDR) = 232 B.
+  /// The Mars benchmark (docs/results/payload/mars) measured about 243 B, padding and the plan's
+  /// body bytes included (docs/asw.md).
   static constexpr double kDefaultMessageBits = 1856.0;
 };
 
