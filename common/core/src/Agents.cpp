@@ -294,7 +294,6 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   lastExchange_ = plan.step;
   nextExchange_ = plan.step + static_cast<std::uint32_t>(interval);
   lastTheta_ = theta;
-  lastInterval_ = interval;
   lastEncoderMs_ = millisecondsSince(start);
   return packet;
 }

@@ -129,7 +129,6 @@ class SensorAgent {
 
   double lastEncoderMs() const { return lastEncoderMs_; }
   int lastTheta() const { return lastTheta_; }
-  int lastInterval() const { return lastInterval_; }
   /// The step of the next plan to answer: the one after the last answered, or in ASW the step
   /// the last abstraction named.
   std::uint32_t nextExchange() const { return nextExchange_; }
@@ -161,7 +160,6 @@ class SensorAgent {
   std::map<std::uint32_t, std::vector<Cell>> answeredPaths_;  // plan paths, for delta decoding
   double lastEncoderMs_ = 0.0;
   int lastTheta_ = -1;
-  int lastInterval_ = 1;
   std::optional<std::uint32_t> lastExchange_;  // the step of the last plan answered
   std::uint32_t nextExchange_ = 0;
   std::vector<double> lastCosts_;
