@@ -17,6 +17,7 @@ add_library(mapcomm_transport
   src/RtpsStatisticsFilter.cpp
   src/StatisticsStrippingTransport.cpp
   src/Security.cpp
+  src/StaticDiscovery.cpp
   src/TopicProfiles.cpp
   src/WireCodec.cpp
 )

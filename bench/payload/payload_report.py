@@ -75,6 +75,16 @@ def read_json(path):
         return {}
 
 
+# userDefinedID -> topic under static discovery: id = 1 + 8 * role + 2 * topic + (0 writer, 1 reader),
+# topic 0 abstraction, 1 plan, 2 hello (transport/src/StaticDiscovery.cpp, staticEndpointId).
+STATIC_TOPICS = ("mapcomm_abstraction", "mapcomm_plan", "mapcomm_hello")
+
+
+def static_endpoint_topic(user_id):
+    index = ((user_id - 1) % 8) // 2
+    return STATIC_TOPICS[index] if user_id >= 1 and index < len(STATIC_TOPICS) else None
+
+
 def classify_entity(prefix, entity, endpoint_topics):
     """Traffic class of an endpoint: a user topic class or 'discovery:<builtin protocol>'."""
     kind = int(entity[6:8], 16)
@@ -137,6 +147,15 @@ class Run:
                 _, wr = entity_ids(sm)
                 if wr in SEDP_WRITERS and "topic_name" in sm and "endpoint_guid" in sm:
                     endpoint_topics[sm["endpoint_guid"]] = sm["topic_name"]
+        # Static endpoint discovery (profiles with <EDP>STATIC</EDP>): no SEDP; each participant
+        # announces its endpoints' userDefinedIDs in SPDP, and the ids name the topics
+        # (mapcomm::transport::staticEndpointId, transport/src/StaticDiscovery.cpp).
+        for d in datagrams:
+            for sm in d["sms"]:
+                for kind, user_id, entity in sm.get("static_endpoints", ()):
+                    topic = static_endpoint_topic(user_id)
+                    if topic and d["src_prefix"]:
+                        endpoint_topics.setdefault(d["src_prefix"] + entity, topic)
         for d in datagrams:
             for sm in d["sms"]:
                 if sm["id"] == SM_DATA and "topic_name" in sm:

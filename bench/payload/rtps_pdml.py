@@ -2,6 +2,7 @@
 
 Part of the payload benchmark (payload_report.py). Python standard library only.
 """
+import re
 import subprocess
 
 SM_DATA, SM_DATA_FRAG, SM_HEARTBEAT, SM_ACKNACK, SM_GAP = 0x15, 0x16, 0x07, 0x06, 0x08
@@ -83,8 +84,31 @@ def parse_packet(pkt):
                     sm["topic_name"] = sv["rtps.param.topicName"][0]
                 if "rtps.param.endpoint_guid" in sv:
                     sm["endpoint_guid"] = sv["rtps.param.endpoint_guid"][1]
+                props = static_endpoint_properties(f)
+                if props:
+                    sm["static_endpoints"] = props
             d["sms"].append(sm)
     return d
+
+
+def static_endpoint_properties(elem):
+    """Fast DDS static discovery's endpoint properties in a DATA(p) (short format, "v1_Reduced"):
+    [(kind "W" or "R", userDefinedID, entity id hex)], e.g. EDS_WA_1 = "3.3" -> ("W", 1, "00000303")."""
+    out = []
+    for f in elem.iter("field"):
+        if f.get("name") != "rtps.property_name":
+            continue
+        name = f.get("show") or ""
+        m = re.fullmatch(r"EDS_([WR])A_(\d+)", name)
+        value = next((v.get("show") for v in f.iter("field") if v.get("name") == "rtps.property_value"), None)
+        if not m or value is None:
+            continue
+        parts = [int(x) for x in value.split(".") if x.isdigit()]
+        if not parts or len(parts) > 4:
+            continue
+        entity = bytes([0] * (4 - len(parts)) + parts).hex()
+        out.append((m.group(1), int(m.group(2)), entity))
+    return out
 
 
 def entity_ids(sm):

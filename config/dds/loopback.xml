@@ -24,6 +24,12 @@
   3. leaseAnnouncement 10 s, leaseDuration 30 s: periodic announcements only keep the lease; the
      programs notice a silent peer themselves (step and peer timeouts).
   4. No writer liveliness protocol: the endpoints use AUTOMATIC liveliness with an infinite lease.
+  5. Static endpoint discovery (<EDP>STATIC</EDP>): no SEDP message at all. DdsSession describes
+     every role's endpoints to Fast DDS from this file's topic profiles (transport/src/
+     StaticDiscovery.hpp), and each participant announces only its endpoints' ids in SPDP. So both
+     programs must use the same profile file, and a third participant (a monitor, a recorder,
+     another DDS implementation) sees no endpoint of theirs: run with loopback-shared.xml, which
+     discovers endpoints dynamically, to attach one (config/dds/README.md, "Discovery").
   DdsSession creates its participant from the participant profile "mapcomm_participant".
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -48,6 +54,7 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
+            <EDP>STATIC</EDP>
             <leaseDuration>
               <sec>30</sec>
             </leaseDuration>

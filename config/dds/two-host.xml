@@ -11,7 +11,9 @@
   - where multicast does not pass (routed networks, some Wi-Fi), name the other host:
     MAPCOMM_DDS_PEERS=192.168.1.20 (comma-separated IPv4 addresses) or the program's peers
     option; DdsSession adds them to the builtin initial peers list;
-  - the lean protocol's topics, as in loopback.xml (BEST_EFFORT data, the programs resend).
+  - the lean protocol's topics, as in loopback.xml (BEST_EFFORT data, the programs resend);
+  - static endpoint discovery, as in loopback.xml (no SEDP; both hosts must use this same file,
+    and a monitor needs a profile with dynamic discovery: config/dds/README.md, "Discovery").
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -29,6 +31,11 @@
           <transport_id>mapcomm_udp_any</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <EDP>STATIC</EDP>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 

@@ -26,6 +26,7 @@ set(MAPCOMM_SYSTEM_TESTS
   secure_rejects_outsiders
   secure_capture_no_plaintext
   secure_bad_files
+  static_discovery_no_sedp
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

@@ -13,6 +13,9 @@ chain (never guessing by offset). Used by the security system tests and measurem
                                       count and median/mean UDP payload bytes of those carrying
                                       a user sample that is not a Hello (plain DATA or SEC_BODY)
   rtps_capture.py kinds PCAP          count of each submessage kind
+  rtps_capture.py endpoints PCAP      count of DATA / HEARTBEAT / ACKNACK / GAP submessages per
+                                      class of the endpoint pair they name: spdp, sedp (the
+                                      builtin publications and subscriptions endpoints), user
 """
 import statistics
 import struct
@@ -104,6 +107,26 @@ def is_hello(sample):
     return b"actor\x00" in sample or b"sensor\x00" in sample
 
 
+# Entity ids of the builtin endpoints (RTPS 2.3, table 9.2): writer / reader ids in submessages.
+SPDP_ENTITIES = {bytes.fromhex("000100c2"), bytes.fromhex("000100c7")}
+SEDP_ENTITIES = {bytes.fromhex(x) for x in ("000003c2", "000003c7", "000004c2", "000004c7")}
+
+
+def endpoint_class(sid, body):
+    """spdp / sedp / user / other for a submessage that names a reader and a writer, else None."""
+    if sid in (DATA, 0x16):
+        ids = body[4:8], body[8:12]
+    elif sid in (0x06, 0x07, 0x08):
+        ids = body[0:4], body[4:8]
+    else:
+        return None
+    if any(i in SEDP_ENTITIES for i in ids):
+        return "sedp"
+    if any(i in SPDP_ENTITIES for i in ids):
+        return "spdp"
+    return "user" if ids[1][3] & 0xC0 == 0 or ids[0][3] & 0xC0 == 0 else "other"
+
+
 def main():
     mode, path = sys.argv[1], sys.argv[2]
     if mode == "samples":
@@ -124,6 +147,15 @@ def main():
             for sid, _, _ in submessages(p):
                 counts[NAMES.get(sid, hex(sid))] = counts.get(NAMES.get(sid, hex(sid)), 0) + 1
         for k, v in sorted(counts.items()):
+            print(f"{k} {v}")
+    elif mode == "endpoints":
+        counts = {"spdp": 0, "sedp": 0, "user": 0, "other": 0}
+        for p in udp_payloads(path):
+            for sid, _, body in submessages(p):
+                c = endpoint_class(sid, body)
+                if c:
+                    counts[c] += 1
+        for k, v in counts.items():
             print(f"{k} {v}")
     elif mode == "sizes":
         role = (sys.argv[3] if len(sys.argv) > 3 else "sensor").encode() + b"\x00"

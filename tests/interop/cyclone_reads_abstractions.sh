@@ -6,8 +6,9 @@
 # length the Actor recorded.
 #   usage: cyclone_reads_abstractions.sh BUILD_DIR
 # Exit 0 pass, 1 fail, 77 skipped (the reader is not built: no Cyclone DDS).
-# Network: loopback only (Fast DDS: the loopback profile; Cyclone: cyclone-loopback.xml, no
-# multicast). Every command is bounded by `timeout`.
+# Network: loopback only (Fast DDS: loopback-shared.xml, whose dynamic endpoint discovery lets a
+# third participant see the endpoints, which the default profile's static discovery does not;
+# Cyclone: cyclone-loopback.xml, no multicast). Every command is bounded by `timeout`.
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../integration/common.sh"
 READER=$TBIN/mapcomm-cyclone-reader
@@ -38,7 +39,9 @@ done
 grep -q "cyclone-reader: ready" "$WORK/cyclone.log" || fail "the Cyclone reader is not ready after 10 s"
 [ ${#WAIT_ARGS[@]} -gt 0 ] || sleep 2  # the head start
 
+SOURCE=$(cd "$HERE/../.." && pwd)
 timeout 240 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed 1 --out "$WORK/run" --domain "$DOMAIN" --session "$SESSION" \
+  --profile "$SOURCE/config/dds/loopback-shared.xml" \
   "${WAIT_ARGS[@]}" > "$WORK/run.log" 2>&1 || { cat "$WORK/run.log" >&2; fail "mapcomm-run failed"; }
 MESSAGES=$(json "$WORK/run/summary.json" messages)
 [ "$MESSAGES" -gt 0 ] || fail "the Actor applied no abstraction"

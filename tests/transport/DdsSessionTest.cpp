@@ -44,6 +44,7 @@ constexpr auto kReceiveTimeout = 5s;
 
 int testDomain() { return mapcomm::testing::claimTestDomain(); }
 
+// The default profile: lean topics and static endpoint discovery (config/dds/loopback.xml).
 DdsConfig loopbackConfig() {
   DdsConfig config;
   config.domain = testDomain();
@@ -494,7 +495,13 @@ Bytes serializedHello(const HelloInfo& info) {
 // deserialize() lets it through and the reader does not catch it). Now the sample is dropped and
 // the next, valid hello is received.
 TEST_F(DdsSessionTest, MalformedCdrIsDroppedNotThrown) {
-  DdsSession actor(Role::Actor, loopbackConfig());
+  // A profile with dynamic endpoint discovery: the raw participant below is not one of the roles
+  // that static discovery (the default profile's) describes.
+  const std::string path = writeLoopbackProfile("malformedcdr", true);
+  SKIP_IF_PROFILE_LOADED_OTHER_THAN(path);
+  DdsConfig config = loopbackConfig();
+  config.profileFile = path;
+  DdsSession actor(Role::Actor, config);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* raw = factory->create_participant_with_profile(testDomain(), "mapcomm_participant");
   ASSERT_NE(raw, nullptr);
@@ -529,4 +536,5 @@ TEST_F(DdsSessionTest, MalformedCdrIsDroppedNotThrown) {
 
   raw->delete_contained_entities();
   factory->delete_participant(raw);
+  std::remove(path.c_str());
 }

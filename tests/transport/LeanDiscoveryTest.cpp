@@ -67,6 +67,11 @@ class LeanDiscoveryTest : public ::testing::Test {
     ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(kProfile), ReturnCode::RETCODE_OK);
     ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile("mapcomm_participant", qos_),
               ReturnCode::RETCODE_OK);
+    // Participant discovery only: these bare participants have no endpoints, so the profile's
+    // static endpoint discovery (which needs the description DdsSession writes) is replaced by
+    // the simple one; SPDP, what this test is about, is the profile's.
+    qos_.wire_protocol().builtin.discovery_config.use_STATIC_EndpointDiscoveryProtocol = false;
+    qos_.wire_protocol().builtin.discovery_config.use_SIMPLE_EndpointDiscoveryProtocol = true;
   }
   void TearDown() override {
     for (fdds::DomainParticipant* p : participants_) {

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantFactoryQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -13,6 +14,7 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "DdsSessionImpl.hpp"
+#include "StaticDiscovery.hpp"
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 #include "mapcomm/transport/Security.hpp"
 #include "mapcomm/transport/TopicProfiles.hpp"
@@ -59,6 +61,26 @@ bool reads(Role role, Topic topic) {
     case Role::Test: return true;
   }
   return false;
+}
+
+// The participant's name: static discovery (StaticDiscovery.hpp) finds a peer's endpoints by it.
+std::string participantName(Role role) { return "mapcomm_" + toString(role); }
+
+// A participant that does not announce itself until enable(): its endpoints are created first.
+// The factory's autoenable setting is process-wide, so it is switched off only around the call.
+fdds::DomainParticipant* createDisabledParticipant(int domain, const fdds::DomainParticipantQos& qos) {
+  static std::mutex factoryMutex;
+  std::lock_guard<std::mutex> lock(factoryMutex);
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantFactoryQos factoryQos;
+  factory->get_qos(factoryQos);
+  const bool autoenable = factoryQos.entity_factory().autoenable_created_entities;
+  factoryQos.entity_factory().autoenable_created_entities = false;
+  factory->set_qos(factoryQos);
+  fdds::DomainParticipant* participant = factory->create_participant(domain, qos);
+  factoryQos.entity_factory().autoenable_created_entities = autoenable;
+  factory->set_qos(factoryQos);
+  return participant;
 }
 
 ParticipantKey keyOf(const GuidPrefix_t& prefix) {
@@ -226,7 +248,7 @@ void DdsSession::Impl::destroy() {
 void DdsSession::Impl::createParticipant(const DdsConfig& config) {
   profileFile = config.profileFile;
   fdds::DomainParticipantQos qos = participantQosFromProfile(config.profileFile);
-  qos.name("mapcomm_" + toString(role));
+  qos.name(participantName(role));
   for (const std::string& peer : config.initialPeers) {
     eprosima::fastrtps::rtps::Locator_t locator;
     locator.kind = LOCATOR_KIND_UDPv4;
@@ -241,12 +263,12 @@ void DdsSession::Impl::createParticipant(const DdsConfig& config) {
   stripStatistics(qos);
   // DDS-Security (docs/security.md): the files are checked first, so an error names the bad one.
   if (!config.securityDir.empty()) addSecurityProperties(resolveSecurityFiles(config.securityDir, toString(role)), qos);
-  participant = fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos);
+  staticDiscovery = usesStaticDiscovery(qos);
+  participant = createDisabledParticipant(config.domain, qos);
   if (participant == nullptr)
     throw std::runtime_error("DDS: cannot create the participant on domain " + std::to_string(config.domain) +
                              " from profile '" + kParticipantProfile + "' of '" + config.profileFile + "'" +
                              whatFastDdsSaid());
-  ownPrefix = participant->guid().guidPrefix;
 }
 
 void DdsSession::Impl::createTopic(Topic topic, fdds::TypeSupport type) {
@@ -256,19 +278,42 @@ void DdsSession::Impl::createTopic(Topic topic, fdds::TypeSupport type) {
   if (topics[topicIndex(topic)] == nullptr) throw std::runtime_error("DDS: cannot create the topic " + topicName(topic));
 }
 
-void DdsSession::Impl::createWriter(Topic topic) {
+fdds::DataWriterQos DdsSession::Impl::writerQos(Topic topic, std::string* origin) const {
   const bool hello = topic == Topic::Hello;
   fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
-  std::string origin = "the built-in default QoS";
   if (publisher->get_datawriter_qos_from_profile(topicName(topic), qos) == ReturnCode::RETCODE_OK) {
-    origin = "data_writer profile '" + topicName(topic) + "' of '" + profileFile + "'";
+    if (origin) *origin = "data_writer profile '" + topicName(topic) + "' of '" + profileFile + "'";
   } else {
+    if (origin) *origin = "the built-in default QoS";
     qos.reliability().kind = hello ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = hello ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = hello ? 1 : kDataDepth;  // Hello: only the latest matters
     qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, kHeartbeatPeriodNs);
   }
+  if (staticDiscovery) qos.endpoint().user_defined_id = static_cast<std::int16_t>(staticEndpointId(role, topic, true));
+  return qos;
+}
+
+fdds::DataReaderQos DdsSession::Impl::readerQos(Topic topic, std::string* origin) const {
+  const bool hello = topic == Topic::Hello;
+  fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
+  if (subscriber->get_datareader_qos_from_profile(topicName(topic), qos) == ReturnCode::RETCODE_OK) {
+    if (origin) *origin = "data_reader profile '" + topicName(topic) + "' of '" + profileFile + "'";
+  } else {
+    if (origin) *origin = "the built-in default QoS";
+    qos.reliability().kind = hello ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
+    qos.durability().kind = hello ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = hello ? kHelloReaderDepth : kDataDepth;
+  }
+  if (staticDiscovery) qos.endpoint().user_defined_id = static_cast<std::int16_t>(staticEndpointId(role, topic, false));
+  return qos;
+}
+
+void DdsSession::Impl::createWriter(Topic topic) {
+  std::string origin;
+  const fdds::DataWriterQos qos = writerQos(topic, &origin);
   writers[topicIndex(topic)] = publisher->create_datawriter(topics[topicIndex(topic)], qos, &listeners[topicIndex(topic)],
                                                             fdds::StatusMask::publication_matched());
   if (writers[topicIndex(topic)] == nullptr)
@@ -277,21 +322,51 @@ void DdsSession::Impl::createWriter(Topic topic) {
 }
 
 void DdsSession::Impl::createReader(Topic topic) {
-  const bool hello = topic == Topic::Hello;
-  fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
-  std::string origin = "the built-in default QoS";
-  if (subscriber->get_datareader_qos_from_profile(topicName(topic), qos) == ReturnCode::RETCODE_OK) {
-    origin = "data_reader profile '" + topicName(topic) + "' of '" + profileFile + "'";
-  } else {
-    qos.reliability().kind = hello ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-    qos.durability().kind = hello ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
-    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = hello ? kHelloReaderDepth : kDataDepth;
-  }
+  std::string origin;
+  const fdds::DataReaderQos qos = readerQos(topic, &origin);
   readers[topicIndex(topic)] = subscriber->create_datareader(topics[topicIndex(topic)], qos);
   if (readers[topicIndex(topic)] == nullptr)
     throw std::runtime_error("DDS: cannot create the reader of " + topicName(topic) + " with " + origin +
                              " (inconsistent QoS?)" + whatFastDdsSaid());
+}
+
+void DdsSession::Impl::enable(const std::string& partition) {
+  if (staticDiscovery) {
+    // Every role's endpoints, described with the QoS this process would give them (the peers load
+    // the same profile file), so that the peer's endpoints are known without SEDP.
+    std::vector<StaticEndpoint> endpoints;
+    for (Role r : {Role::Actor, Role::Sensor, Role::Test}) {
+      for (Topic topic : kTopics) {
+        const std::string typeName = topics[topicIndex(topic)]->get_type_name();
+        if (writes(r, topic)) {
+          const fdds::DataWriterQos q = writerQos(topic, nullptr);
+          endpoints.push_back({r, participantName(r), topic, true, typeName, q.reliability().kind, q.durability().kind});
+        }
+        if (reads(r, topic)) {
+          const fdds::DataReaderQos q = readerQos(topic, nullptr);
+          endpoints.push_back({r, participantName(r), topic, false, typeName, q.reliability().kind, q.durability().kind});
+        }
+      }
+    }
+    fdds::DomainParticipantQos qos = participant->get_qos();
+    useStaticDiscovery(qos, staticDiscoveryXml(endpoints, partition));
+    if (participant->set_qos(qos) != ReturnCode::RETCODE_OK)
+      throw std::runtime_error("DDS: cannot set the static endpoint description" + whatFastDdsSaid());
+  }
+  // The participant starts announcing itself only now, with all its endpoints in place: one
+  // announcement carries them all (static discovery announces an endpoint in SPDP otherwise once
+  // per endpoint created).
+  if (participant->enable() != ReturnCode::RETCODE_OK)
+    throw std::runtime_error("DDS: cannot enable the participant on domain " + std::to_string(domain) +
+                             whatFastDdsSaid());
+  // An endpoint Fast DDS refuses only now (DDS-Security access control) is left disabled.
+  for (Topic topic : kTopics) {
+    if (writers[topicIndex(topic)] != nullptr && !writers[topicIndex(topic)]->is_enabled())
+      throw std::runtime_error("DDS: cannot create the writer of " + topicName(topic) + whatFastDdsSaid());
+    if (readers[topicIndex(topic)] != nullptr && !readers[topicIndex(topic)]->is_enabled())
+      throw std::runtime_error("DDS: cannot create the reader of " + topicName(topic) + whatFastDdsSaid());
+  }
+  ownPrefix = participant->guid().guidPrefix;
 }
 
 fdds::DataWriter* DdsSession::Impl::writer(Topic topic, const char* operation) const {
@@ -377,6 +452,7 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
     if (reads(role, topic)) impl_->createReader(topic);
   for (Topic topic : kTopics)
     if (writes(role, topic)) impl_->createWriter(topic);
+  impl_->enable(config.partition);
 }
 
 DdsSession::~DdsSession() = default;

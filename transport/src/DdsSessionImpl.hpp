@@ -47,8 +47,14 @@ struct DdsSession::Impl {
 
   void createParticipant(const DdsConfig& config);
   void createTopic(Topic topic, fdds::TypeSupport type);
+  // The QoS of this role's endpoint of `topic`: the topic's profile, else the built-in default;
+  // `origin` (if given) says which, for error messages.
+  fdds::DataWriterQos writerQos(Topic topic, std::string* origin) const;
+  fdds::DataReaderQos readerQos(Topic topic, std::string* origin) const;
   void createWriter(Topic topic);
   void createReader(Topic topic);
+  // Starts discovery once every endpoint exists (with static discovery: after describing them).
+  void enable(const std::string& partition);
   fdds::DataWriter* writer(Topic topic, const char* operation) const;
   fdds::DataReader* reader(Topic topic, const char* operation) const;
 
@@ -87,6 +93,7 @@ struct DdsSession::Impl {
                                                   MatchListener(*this, Topic::Plan),
                                                   MatchListener(*this, Topic::Hello)};
   std::string profileFile;
+  bool staticDiscovery = false;  // the profile's <EDP>STATIC</EDP> (StaticDiscovery.hpp)
   GuidPrefix_t ownPrefix;
 
   std::mutex matchMutex;
