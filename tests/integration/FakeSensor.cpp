@@ -53,7 +53,10 @@ int main(int argc, char** argv) {
       break;
     }
     if (answered && plan.step == answered->step) {
+      // The Actor resent its plan (a slow turn on a loaded host): it has the original by now or
+      // gets it first, so this answer is one more duplicate for it to count.
       session.sendAbstraction(*answered);
+      if (mode == "inject") ++duplicates;
       continue;
     }
     if (plan.step >= static_cast<std::uint32_t>(sensor.horizon())) continue;

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -53,6 +54,7 @@ struct ReceivedCounts {
   std::size_t messages = 0;
   std::size_t wellFormed = 0;
   std::size_t withStatistics = 0;
+  std::map<std::array<octet, 12>, std::size_t> bySender;  // every RTPS message, per sending participant
 };
 
 struct CountingDescriptor;
@@ -92,6 +94,11 @@ void CountingTransport::receive(frtps::TransportReceiverInterface* next, const o
   {
     ReceivedCounts& c = *descriptor_->counts;
     std::lock_guard<std::mutex> lock(c.mutex);
+    if (size >= kRtpsHeaderSize) {
+      std::array<octet, 12> sender{};
+      std::copy(buffer + 8, buffer + 20, sender.begin());
+      ++c.bySender[sender];
+    }
     if (size >= kRtpsHeaderSize && std::equal(c.from.begin(), c.from.end(), buffer + 8)) {
       const RtpsScan scan = scanRtpsMessage(buffer, size);
       ++c.messages;
@@ -237,6 +244,29 @@ TEST_F(StatisticsStrippingTransportTest, WithTheWrapperSamplesArriveAndNoMessage
   EXPECT_GT(outcome.messages, 0u);  // discovery, DATA, HEARTBEATs
   EXPECT_EQ(outcome.wellFormed, outcome.messages);
   EXPECT_EQ(outcome.withStatistics, 0u);
+}
+
+// The initial peers (127.0.0.1, the ports of the first participant ids) hold the participant's own
+// port, so its announcements also go to itself: the control receives them, the wrapper sends none.
+TEST_F(StatisticsStrippingTransportTest, NoDatagramToTheParticipantsOwnPorts) {
+  const auto ownMessages = [&](bool wrapped) {
+    auto counts = std::make_shared<ReceivedCounts>();
+    std::shared_ptr<frtps::TransportDescriptorInterface> transport = std::make_shared<CountingDescriptor>(loopbackUdp(), counts);
+    if (wrapped) transport = std::make_shared<StatisticsStrippingTransportDescriptor>(transport);
+    fdds::DomainParticipantQos qos = loopbackQos(transport);
+    qos.wire_protocol().builtin.discovery_config.initial_announcements.count = 3;
+    qos.wire_protocol().builtin.discovery_config.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 100'000'000);
+    fdds::DomainParticipant* p = participant(qos);
+    EXPECT_NE(p, nullptr);
+    if (p == nullptr) return std::size_t{0};
+    std::this_thread::sleep_for(1s);  // the three initial announcements
+    std::array<octet, 12> own{};
+    std::copy(std::begin(p->guid().guidPrefix.value), std::end(p->guid().guidPrefix.value), own.begin());
+    std::lock_guard<std::mutex> lock(counts->mutex);
+    return counts->bySender.count(own) ? counts->bySender.at(own) : std::size_t{0};
+  };
+  EXPECT_GT(ownMessages(false), 0u);
+  EXPECT_EQ(ownMessages(true), 0u);
 }
 
 TEST(StripStatisticsOnUserTransports, WrapsEachUdpv4DescriptorOnceAndNothingElse) {

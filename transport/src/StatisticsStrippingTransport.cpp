@@ -1,17 +1,21 @@
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <fastdds/rtps/network/SenderResource.h>
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
+#include <fastdds/rtps/common/LocatorList.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include "mapcomm/transport/RtpsStatisticsFilter.hpp"
 
 namespace mapcomm::transport {
 
 namespace frtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::octet;
 
 StatisticsStrippingTransportDescriptor::StatisticsStrippingTransportDescriptor(
@@ -34,6 +38,27 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
       !announced_.exchange(true)) {
     return true;  // not sent: see skipFirstAnnouncement() in the header
   }
+  // An announcement goes to the destinations less this participant's own ports on loopback (see
+  // the header). Only announcements: with intraprocess delivery off, the participant's own
+  // readers do receive its other messages through these ports.
+  thread_local std::vector<eprosima::fastrtps::rtps::Locator_t> destinations;
+  std::optional<frtps::Locators> begin, end;
+  if (isParticipantAnnouncement(sendBuffer, sendBufferSize)) {
+    destinations.clear();
+    {
+      std::lock_guard<std::mutex> lock(portsMutex_);
+      for (auto& it = *destinationLocatorsBegin; it != *destinationLocatorsEnd; ++it) {
+        const eprosima::fastrtps::rtps::Locator_t& locator = *it;
+        if (!(IPLocator::isLocal(locator) && ownUnicastPorts_.count(locator.port) > 0)) destinations.push_back(locator);
+      }
+    }
+    if (destinations.empty()) return true;
+    begin.emplace(destinations.cbegin());
+    end.emplace(destinations.cend());
+    destinationLocatorsBegin = &*begin;
+    destinationLocatorsEnd = &*end;
+  }
+
   const RtpsScan scan = scanRtpsMessage(sendBuffer, sendBufferSize);
   if (scan.wellFormed && scan.statistics > 0) {
     // The buffer belongs to the caller (and is const): strip a copy. send() runs on several
@@ -51,6 +76,17 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
   }
   return lowSenderResource->send(sendBuffer, sendBufferSize, destinationLocatorsBegin, destinationLocatorsEnd,
                                  timeout);
+}
+
+bool StatisticsStrippingTransport::OpenInputChannel(const eprosima::fastrtps::rtps::Locator_t& locator,
+                                                   frtps::TransportReceiverInterface* receiver, uint32_t maxMessageSize) {
+  // Only ports it got: choosing its participant id, Fast DDS tries the ports of taken ids first.
+  const bool opened = frtps::ChainingTransport::OpenInputChannel(locator, receiver, maxMessageSize);
+  if (opened && !IPLocator::isMulticast(locator)) {
+    std::lock_guard<std::mutex> lock(portsMutex_);
+    ownUnicastPorts_.insert(locator.port);
+  }
+  return opened;
 }
 
 void StatisticsStrippingTransport::receive(frtps::TransportReceiverInterface* nextReceiver,

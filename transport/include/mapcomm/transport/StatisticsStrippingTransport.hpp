@@ -6,11 +6,19 @@
 // initial-peer ports); only the bytes of each outgoing buffer change. Received messages are
 // passed up unchanged.
 //
+// It also leaves out two kinds of datagram that only cost bytes: a participant's first
+// announcement when later ones follow (skipFirstAnnouncement below), and every announcement to
+// the participant's own unicast ports on loopback. The initial peers (127.0.0.1, the ports of
+// participant ids 0 and 1) include the participant's own port, so without this each
+// announcement of the pair would also go to itself: about 1.8 KB of a Mars run.
+//
 // Use: take the participant QoS from the XML profile, then call stripStatistics(qos) before
 // create_participant(domain, qos).
 #include <atomic>
 #include <cstddef>
 #include <memory>
+#include <mutex>
+#include <set>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/ChainingTransport.h>
@@ -45,6 +53,10 @@ class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTra
             eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
             const std::chrono::steady_clock::time_point& timeout) override;
 
+  /// Remembers the unicast ports it listens on (see dropping of self-addressed datagrams above).
+  bool OpenInputChannel(const eprosima::fastrtps::rtps::Locator_t& locator,
+                        eprosima::fastdds::rtps::TransportReceiverInterface* receiver, uint32_t maxMessageSize) override;
+
   void receive(eprosima::fastdds::rtps::TransportReceiverInterface* nextReceiver,
                const eprosima::fastrtps::rtps::octet* receiveBuffer, uint32_t receiveBufferSize,
                const eprosima::fastrtps::rtps::Locator_t& localLocator,
@@ -53,6 +65,8 @@ class StatisticsStrippingTransport : public eprosima::fastdds::rtps::ChainingTra
  private:
   StatisticsStrippingTransportDescriptor descriptor_;
   std::atomic<bool> announced_{false};  // the first participant announcement has been seen
+  std::mutex portsMutex_;
+  std::set<std::uint32_t> ownUnicastPorts_;  // of the input channels this transport opened
 };
 
 /// Replaces each UDPv4 descriptor in qos.transport().user_transports by a
