@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--set") overrides.push_back(argv[i + 1]);
   const io::LoadedScenario loaded = io::loadScenario(argv[1], overrides);
   const std::uint32_t seed = static_cast<std::uint32_t>(std::stoul(argv[2]));
-  transport::DdsConfig config = transport::resolveDdsConfig({std::string(argv[3]), std::nullopt, std::nullopt});
+  transport::DdsOverrides ddsOverrides;
+  ddsOverrides.domain = std::string(argv[3]);
+  transport::DdsConfig config = transport::resolveDdsConfig(ddsOverrides);
   transport::DdsSession session(transport::Role::Sensor, config);
   SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, seed);
   const transport::HandshakeResult paired = transport::handshake(
