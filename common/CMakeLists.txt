@@ -22,6 +22,7 @@ target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 
 # Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
 add_library(mapcomm_io
+  io/src/Journal.cpp
   io/src/MapImage.cpp
   io/src/Results.cpp
   io/src/RunPicture.cpp
@@ -29,7 +30,8 @@ add_library(mapcomm_io
   io/src/ScenarioLoader.cpp
 )
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
-target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
+find_package(ZLIB REQUIRED)  # CRC-32 of the journal's records
+target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qp/CMakeLists.txt)
   add_subdirectory(qp)

@@ -34,7 +34,7 @@ RUN apt-get update -q \
       cyclonedds-dev cyclonedds-tools \
       libgtest-dev libgmock-dev libbenchmark-dev \
       libgdal-dev coinor-libipopt-dev \
-      libcpp-httplib-dev libgif-dev \
+      libcpp-httplib-dev libgif-dev zlib1g-dev \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /opt/mapcomm

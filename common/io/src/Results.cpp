@@ -15,6 +15,12 @@ namespace {
 
 nlohmann::json percentilesJson(const Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}}; }
 
+nlohmann::json gapsJson(const std::vector<StepRange>& gaps) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const StepRange& g : gaps) list.push_back({g.first, g.last});
+  return list;
+}
+
 std::string stepsCsv(const std::vector<StepRecord>& steps) {
   std::ostringstream out;
   out << std::setprecision(10);
@@ -120,6 +126,7 @@ std::string summaryJson(const RunOutput& output) {
       {"foreign_samples", s.foreignSamples},
       {"plan_resends", s.planResends},
       {"sensor_timeouts", s.sensorTimeouts},
+      {"sensor_gaps", gapsJson(s.sensorGaps)},
       {"decoder_ms", percentilesJson(s.decoderMs)},
       {"encoder_ms", percentilesJson(s.encoderMs)},
       {"planner_ms", percentilesJson(s.plannerMs)},
