@@ -1,17 +1,22 @@
 // mapcomm-actor: the rover. Measures its window, sends its plan to the Sensor, fuses the
 // Sensor's abstraction, replans and moves, one step at a time (the paper's Fig. 3), until it
-// reaches the goal or its step limit. Continues uninformed if the Sensor is absent or silent.
-// The exchange with the Sensor is stop-and-wait with resends (docs/protocol.md).
+// reaches the goal or its step limit. Continues uninformed if the Sensor is absent, or silent for
+// --peer-timeout, and takes it back when it returns. The exchange with the Sensor is
+// stop-and-wait with resends (docs/protocol.md). Journals every step in --out/actor.journal;
+// --resume replays it and re-pairs with its Sensor ("Restart" in docs/protocol.md).
 //
 // Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
-//             2 bad input or refused peer, 130 stopped by SIGINT/SIGTERM (results written).
+//             2 bad input, refused peer or a journal of another run, 130 stopped by SIGINT/SIGTERM
+//             (results written).
 #include <chrono>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
+#include "mapcomm/app/CrashPoint.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Agents.hpp"
@@ -33,16 +38,27 @@ milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>
 // The Actor's side of the conversation with its Sensor.
 class SensorLink {
  public:
-  SensorLink(transport::DdsSession& session, const ChannelParams& channel, RunSummary& counters)
-      : session_(session), resend_(toMilliseconds(channel.resendSeconds)), timeout_(toMilliseconds(channel.timeoutSeconds)),
-        counters_(counters) {}
+  enum class Outcome { Applied, Silent, Stopped };
+
+  SensorLink(transport::DdsSession& session, const ChannelParams& channel, milliseconds peerTimeout,
+             app::ActorCounters& counters, transport::PartnerWatch& watch)
+      : session_(session), resend_(toMilliseconds(channel.resendSeconds)), silent_(toMilliseconds(channel.timeoutSeconds)),
+        peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
 
   /// Sends the plan (again every channel.resend) until the abstraction of its step arrives and
-  /// `apply` accepts it, for at most channel.timeout. False if none came (or a stop request).
+  /// `apply` accepts it. Waits up to `patience` for a silent Sensor, counting one sensor timeout
+  /// once it has been silent for channel.timeout; when the Sensor comes back from a restart
+  /// (PartnerWatch) the wait starts again, for --peer-timeout.
   template <typename Apply>
-  bool exchange(const PlanFrame& frame, Apply apply) {
-    const auto deadline = steady_clock::now() + timeout_;
-    bool first = true;
+  Outcome exchange(const PlanFrame& frame, Apply apply) {
+    return exchange(frame, apply, peerTimeout_);
+  }
+  template <typename Apply>
+  Outcome exchange(const PlanFrame& frame, Apply apply, milliseconds patience) {
+    const auto start = steady_clock::now();
+    auto deadline = start + patience;
+    const auto silentAt = start + silent_;
+    bool counted = false, first = true;
     while (!app::stopRequested() && steady_clock::now() < deadline) {
       session_.sendPlan(frame);
       if (!first) ++counters_.planResends;
@@ -64,20 +80,62 @@ class SensorLink {
           reject(frame.step, "an abstraction: " + rejection->reason);
         } else {
           lastApplied_ = packet.step;
-          return true;
+          return Outcome::Applied;
         }
       }
+      if (!counted && steady_clock::now() >= silentAt && patience > silent_) {
+        counted = true;
+        ++counters_.sensorTimeouts;
+        app::logWarn("step " + std::to_string(frame.step) + ": no answer within channel.timeout (" +
+                     std::to_string(silent_.count() / 1000.0) + " s): waiting for the Sensor up to --peer-timeout");
+      }
+      if (watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested))) {
+        app::logInfo("step " + std::to_string(frame.step) + ": the Sensor is back (restarted, at step " +
+                     std::to_string(watch_.partnerStep()) + ")");
+        deadline = steady_clock::now() + peerTimeout_;
+      }
     }
-    return false;
+    if (app::stopRequested()) return Outcome::Stopped;
+    if (!counted) ++counters_.sensorTimeouts;
+    return Outcome::Silent;
   }
 
-  /// Tells the Sensor it is no longer needed and waits (bounded) for its "bye".
-  void farewell(const PlanFrame& frame) {
-    exchange(frame, [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
-      if (packet.isBye()) return std::nullopt;
-      return Rejection{"expected the Sensor's bye"};
-    });
+  /// For a lost Sensor: true if it has shown itself since the last call (a restart, or any
+  /// abstraction sample of the pair: it answered an earlier plan after a stall); else offers it
+  /// this plan once, without waiting (the Sensor answers it if it is back; we see that next step).
+  bool probe(const PlanFrame& frame) {
+    bool back = watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested));
+    const Wait now{steady_clock::now(), {}};
+    AbstractionPacket packet;
+    for (;;) {
+      const transport::ReceiveStatus status = session_.receiveAbstraction(packet, now);
+      if (status.code != ReceiveCode::Ok && status.code != ReceiveCode::Malformed) break;
+      if (status.code == ReceiveCode::Malformed) {
+        reject(frame.step, "a malformed abstraction sample: " + status.error);
+        continue;
+      }
+      ++counters_.duplicateSamples;  // the answer to an earlier plan: too late to apply, but a sign of life
+      back = true;
+    }
+    if (!back) session_.sendPlan(frame);
+    return back;
   }
+
+  /// Tells the Sensor it is no longer needed and waits for its "bye" up to channel.timeout (a
+  /// Sensor that restarts meanwhile gets --peer-timeout once it is back).
+  void farewell(const PlanFrame& frame) {
+    const int timeouts = counters_.sensorTimeouts;
+    exchange(
+        frame,
+        [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
+          if (packet.isBye()) return std::nullopt;
+          return Rejection{"expected the Sensor's bye"};
+        },
+        silent_);
+    counters_.sensorTimeouts = timeouts;  // a lost bye changes nothing in the run
+  }
+
+  void restoreLastApplied(std::optional<std::uint32_t> step) { lastApplied_ = step; }
 
  private:
   void reject(std::uint32_t step, const std::string& what) {
@@ -87,104 +145,256 @@ class SensorLink {
 
   transport::DdsSession& session_;
   std::optional<std::uint32_t> lastApplied_;
-  milliseconds resend_, timeout_;
-  RunSummary& counters_;
+  milliseconds resend_, silent_, peerTimeout_;
+  app::ActorCounters& counters_;
+  transport::PartnerWatch& watch_;
 };
+
+// Where the Actor stands with its Sensor.
+enum class SensorState {
+  None,    // U, or no Sensor answered the first handshake: uninformed throughout, as before
+  Paired,  // exchanging (stop-and-wait)
+  Lost,    // went silent for --peer-timeout: uninformed, offering each step until it answers
+  Done,    // told it farewell (past its horizon, or the Actor is done)
+};
+
+// What a resumed Actor rebuilt from its journal.
+struct Replayed {
+  std::optional<app::PairedRecord> paired;
+  bool unpaired = false;  // the first handshake found no Sensor
+  SensorState state = SensorState::Paired;
+  std::optional<std::uint32_t> lastApplied;
+};
+
+// Replays the journal's steps through `actor`: the same calls with the same abstractions give
+// the same estimate, plan and position (docs/protocol.md, "Restart"). Fills the output's steps
+// and the gaps. Throws std::runtime_error naming the journal if a step does not replay.
+Replayed replay(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
+                std::vector<int>& gapSteps, app::ActorCounters& counters) {
+  Replayed out;
+  for (std::size_t i = 0; i < journal.records.size(); ++i) {
+    const io::JournalRecord& record = journal.records[i];
+    const std::string what = path + ": record " + std::to_string(i + 1);
+    switch (static_cast<app::ActorRecord>(record.type)) {
+      case app::ActorRecord::Paired:
+        out.paired = app::decodePairedRecord(record, what);
+        break;
+      case app::ActorRecord::Unpaired:
+        out.unpaired = true;
+        break;
+      case app::ActorRecord::Step: {
+        const app::ActorStepRecord step = app::decodeActorStepRecord(record, what);
+        if (actor.done() || step.step != static_cast<std::uint32_t>(actor.step()))
+          throw std::runtime_error(what + ": step " + std::to_string(step.step) + " out of order (the Actor is at step " +
+                                   std::to_string(actor.step()) + ")");
+        if (step.resync) actor.exchangeNow();
+        actor.beginStep();
+        if (step.applied) {
+          if (auto rejection = actor.applyAbstraction(*step.applied))
+            throw std::runtime_error(what + ": the journaled abstraction does not apply again: " + rejection->reason);
+          out.lastApplied = step.applied->step;
+        }
+        StepRecord done = actor.endStep();
+        done.serializedBytes = step.serializedBytes;
+        if (done.informed) output.sensorPositions.push_back(done.sensorPosition);
+        output.steps.push_back(done);
+        if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.step));
+        counters = step.counters;
+        if (out.state != SensorState::Done)
+          out.state = step.withoutSensor ? SensorState::Lost : step.applied ? SensorState::Paired : out.state;
+        break;
+      }
+      case app::ActorRecord::Farewell:
+        out.state = SensorState::Done;
+        break;
+      default:
+        throw std::runtime_error(what + ": unknown record type " + std::to_string(record.type));
+    }
+  }
+  if (out.unpaired && out.state != SensorState::Done) out.state = SensorState::None;
+  return out;
+}
 
 int run(const app::RunOptions& options) {
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
   ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
-  std::unique_ptr<app::LiveView> view;
-  if (options.viewPort) view = std::make_unique<app::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
   const std::uint32_t horizon = static_cast<std::uint32_t>(scenario.sensor.horizon);
+  const bool informedFramework = options.framework != Framework::Uninformed;
+  transport::HelloInfo mine =
+      transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
+  // The journal first, before any hello: a restart then always reuses the nonce the Sensor saw.
+  app::OpenedJournal journal = app::openRunJournal(
+      options, io::JournalHeader{"actor", loaded.hash, options.seed, mine.framework, options.session, mine.nonce});
+  mine.nonce = journal.header.nonce;
 
   io::RunOutput output;
   output.scenarioName = scenario.name;
-  RunSummary counters;
+  app::ActorCounters counters;
+  std::vector<int> gapSteps;  // steps without a Sensor (summary.json sensor_gaps)
+  Replayed resumed;
+  if (journal.resumed) {
+    resumed = replay(*journal.resumed, journal.writer.path(), actor, output, gapSteps, counters);
+    mine.step = static_cast<std::uint32_t>(actor.step());
+    app::logInfo("replayed " + std::to_string(output.steps.size()) + " steps; resuming at step " + std::to_string(mine.step));
+  }
+  std::unique_ptr<app::LiveView> view;
+  if (options.viewPort) view = std::make_unique<app::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
 
   // The Sensor's side of the conversation; none in U.
+  SensorState state = informedFramework ? resumed.state : SensorState::None;
   std::unique_ptr<transport::DdsSession> session;
+  std::unique_ptr<transport::PartnerWatch> watch;
   std::unique_ptr<SensorLink> link;
-  bool sensorAlive = false;
   std::optional<std::uint32_t> sensorSeed;
-  if (options.framework != Framework::Uninformed) {
+  if (resumed.paired) sensorSeed = resumed.paired->partnerSeed;
+  const int foreignBefore = counters.foreignSamples;
+  if (informedFramework && state != SensorState::None && state != SensorState::Done) {
     session = std::make_unique<transport::DdsSession>(
         transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
-    const transport::HandshakeResult hello = transport::handshake(
-        *session,
-        transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session),
-        Wait::atMost(toMilliseconds(options.handshakeTimeoutSeconds), app::stopRequested));
+    // A resumed Actor pairs only with its Sensor; one that had lost it looks only briefly (the
+    // watch below takes the Sensor back whenever it returns).
+    const std::uint32_t onlyPartner = resumed.paired ? resumed.paired->partnerNonce : 0;
+    const milliseconds handshakeWait =
+        state == SensorState::Lost ? milliseconds(1000) : toMilliseconds(options.handshakeTimeoutSeconds);
+    const transport::HandshakeResult hello =
+        transport::handshake(*session, mine, Wait::atMost(handshakeWait, app::stopRequested), onlyPartner);
     counters.rejectedSamples += hello.malformedHellos;
     if (hello.outcome == transport::HandshakeOutcome::Refused) {
       app::logError("refusing the Sensor: " + hello.refusal);
       return 2;
     }
-    sensorAlive = hello.outcome == transport::HandshakeOutcome::Accepted;
-    if (sensorAlive) {
+    if (hello.outcome == transport::HandshakeOutcome::Stopped) state = SensorState::None;
+    std::uint32_t sessionId = resumed.paired ? resumed.paired->sessionId : 0;
+    std::uint32_t partnerNonce = onlyPartner;
+    if (hello.outcome == transport::HandshakeOutcome::Accepted) {
+      app::crashPoint("handshake");
       sensorSeed = hello.peer.seed;
+      sessionId = hello.session;
+      partnerNonce = hello.peer.nonce;
+      if (!resumed.paired)
+        journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Paired),
+                              app::encodeRecord(app::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
+      state = SensorState::Paired;
       app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework +
-                   ", session " + std::to_string(hello.session) + ")");
+                   ", session " + std::to_string(hello.session) + ")" +
+                   (journal.resumed ? ", resuming at step " + std::to_string(mine.step) : std::string()));
       if (options.waitForReaders > 1 &&
           !session->waitForReaders(options.waitForReaders, Wait::atMost(toMilliseconds(options.handshakeTimeoutSeconds), app::stopRequested)))
         app::logWarn("fewer than " + std::to_string(options.waitForReaders) + " readers of the plan topic matched; going on");
-      link = std::make_unique<SensorLink>(*session, scenario.channel, counters);
     } else if (hello.outcome == transport::HandshakeOutcome::NoPeer) {
-      ++counters.sensorTimeouts;
-      app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
-                   " s: continuing uninformed");
-    }
-  }
-
-  while (!actor.done() && !app::stopRequested()) {
-    if (sensorAlive && static_cast<std::uint32_t>(actor.step()) >= horizon) {
-      link->farewell(actor.encodePlan(actor.finishedPacket()));  // past the Sensor's horizon
-      sensorAlive = false;
-    }
-    const PlanPacket plan = actor.beginStep();
-    std::size_t serialized = 0;
-    if (sensorAlive && actor.exchangeDue()) {
-      const bool applied = link->exchange(actor.encodePlan(plan), [&](const AbstractionPacket& packet) {
-        return actor.applyAbstraction(packet);
-      });
-      if (applied) {
-        serialized = session->lastReceivedAbstractionBytes();
-      } else if (!app::stopRequested()) {
+      if (!resumed.paired) {
         ++counters.sensorTimeouts;
-        sensorAlive = false;
-        app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within " +
-                     std::to_string(scenario.channel.timeoutSeconds) + " s: the Sensor is silent, continuing uninformed");
+        journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Unpaired), {});
+        state = SensorState::None;
+        app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
+                     " s: continuing uninformed");
+      } else {
+        if (state == SensorState::Paired) ++counters.sensorTimeouts;
+        state = SensorState::Lost;
+        app::logWarn("the Sensor of this run did not answer: continuing uninformed until it returns");
       }
     }
+    if (state == SensorState::Paired || state == SensorState::Lost) {
+      watch = std::make_unique<transport::PartnerWatch>(
+          *session, hello.mine, partnerNonce, sessionId,
+          hello.outcome == transport::HandshakeOutcome::Accepted ? std::optional<transport::ParticipantKey>(hello.peerKey)
+                                                                 : std::nullopt);
+      link = std::make_unique<SensorLink>(*session, scenario.channel, toMilliseconds(options.peerTimeoutSeconds), counters, *watch);
+      link->restoreLastApplied(resumed.lastApplied);
+    }
+  }
+  auto appendJournal = [&](app::ActorRecord type, const std::vector<std::uint8_t>& data) {
+    journal.writer.append(static_cast<std::uint8_t>(type), data);
+  };
+  auto sayFarewell = [&]() {
+    if (state == SensorState::Paired) {
+      link->farewell(actor.encodePlan(actor.finishedPacket()));
+    } else if (state == SensorState::Lost) {
+      session->sendPlan(actor.encodePlan(actor.finishedPacket()));  // once: a stalled Sensor may still read it
+    }
+    if (state == SensorState::Paired || state == SensorState::Lost) appendJournal(app::ActorRecord::Farewell, {});
+    state = SensorState::Done;
+  };
+
+  while (!actor.done() && !app::stopRequested()) {
+    if (static_cast<std::uint32_t>(actor.step()) >= horizon) sayFarewell();  // past the Sensor's horizon
+    const bool resync = state == SensorState::Lost && options.framework == Framework::WireAware;
+    if (resync) actor.exchangeNow();
+    const PlanPacket plan = actor.beginStep();
+    std::size_t serialized = 0;
+    bool withoutSensor = false, stoppedInStep = false;
+    std::optional<AbstractionPacket> applied;
+    if (state == SensorState::Lost && link->probe(actor.encodePlan(plan))) {
+      state = SensorState::Paired;
+      app::logInfo("step " + std::to_string(plan.step) + ": the Sensor is back: exchanging again");
+    }
+    if (state == SensorState::Paired && actor.exchangeDue()) {
+      const SensorLink::Outcome outcome = link->exchange(actor.encodePlan(plan), [&](const AbstractionPacket& packet) {
+        std::optional<Rejection> rejection = actor.applyAbstraction(packet);
+        if (!rejection) applied = packet;
+        return rejection;
+      });
+      stoppedInStep = outcome == SensorLink::Outcome::Stopped;
+      if (outcome == SensorLink::Outcome::Applied) {
+        serialized = session->lastReceivedAbstractionBytes();
+      } else if (outcome == SensorLink::Outcome::Silent) {
+        state = SensorState::Lost;
+        app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within --peer-timeout (" +
+                     std::to_string(options.peerTimeoutSeconds) +
+                     " s): the Sensor is gone, continuing uninformed until it returns");
+      }
+    }
+    if (informedFramework && plan.step < horizon && (state == SensorState::Lost || state == SensorState::None))
+      withoutSensor = true;
+    app::crashPoint("step", plan.step);
     StepRecord record = actor.endStep();
     record.serializedBytes = serialized;
+    app::ActorStepRecord journaled;
+    journaled.step = plan.step;
+    journaled.resync = resync;
+    journaled.withoutSensor = withoutSensor;
+    journaled.applied = applied;
+    journaled.serializedBytes = static_cast<std::uint32_t>(serialized);
+    counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
+    journaled.counters = counters;
+    // A step cut short by SIGINT/SIGTERM goes into the results as before, not into the journal:
+    // a --resume runs it again, with its exchange.
+    if (!stoppedInStep) appendJournal(app::ActorRecord::Step, app::encodeRecord(journaled));
+    if (withoutSensor) gapSteps.push_back(static_cast<int>(plan.step));
     output.steps.push_back(record);
     if (view) view->publish(actor, plan, record);
     if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
     app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));
   }
-  if (sensorAlive) link->farewell(actor.encodePlan(actor.finishedPacket()));  // the Sensor may stop early
+  if (actor.done()) {
+    app::crashPoint("done");
+    sayFarewell();  // the Sensor may stop early
+  }
 
   const bool interrupted = app::stopRequested() && !actor.done();
   output.summary = summarise(output.steps, toString(options.framework), options.seed, actor.reachedGoal(), actor.accumulatedCost());
+  counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
   output.summary.rejectedSamples = counters.rejectedSamples;
   output.summary.duplicateSamples = counters.duplicateSamples;
   output.summary.planResends = counters.planResends;
   output.summary.sensorTimeouts = counters.sensorTimeouts;
-  output.summary.foreignSamples = session ? session->foreignSamples() : 0;
+  output.summary.foreignSamples = counters.foreignSamples;
+  output.summary.sensorGaps = stepRanges(gapSteps);
   output.sensorSeed = sensorSeed;
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
   output.source = {&loaded, options.scenarioFile, options.overrides};
   io::writeRunOutput(options.outDir, grid, output);
+  app::logInfo("journal: " + app::journalCost(journal.writer));
   const RunSummary& s = output.summary;
   std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
             << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
             << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", payload bytes " << s.payloadBytesTotal
             << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
-            << s.sensorTimeouts << "; results in " << options.outDir << std::endl;
+            << s.sensorTimeouts << ", sensor gaps " << s.sensorGaps.size() << "; results in " << options.outDir << std::endl;
   if (interrupted) return 130;
   return s.reachedGoal ? 0 : 4;
 }

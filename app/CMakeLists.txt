@@ -1,9 +1,12 @@
-# What the programs and tools share: the command line, logging, stop signals, the allocator
+# What the programs and tools share: the command line, logging, stop signals, the run journal
+# (restart), the test crash points, the allocator
 # setting and the choice of the Actor's decoder.
 add_library(mapcomm_app
   src/Allocator.cpp
+  src/CrashPoint.cpp
   src/DecoderChoice.cpp
   src/Log.cpp
+  src/RunJournal.cpp
   src/RunOptions.cpp
   src/StopSignal.cpp
 )

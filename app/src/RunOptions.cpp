@@ -27,7 +27,12 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   cli.add_option("--set", options.overrides, "override a scenario key, e.g. --set actor.noise_variance=1e-5");
   cli.add_option("--log-level", options.logLevel, "error, warn, info or debug");
   cli.add_option("--handshake-timeout", options.handshakeTimeoutSeconds, "seconds to wait for the peer at start-up");
-  cli.add_option("--peer-timeout", options.peerTimeoutSeconds, "Sensor: seconds without a plan before it gives up");
+  cli.add_option("--peer-timeout", options.peerTimeoutSeconds,
+                 "seconds (1..3600, default 30) the surviving side waits for its silent or restarting peer before it "
+                 "gives up (Actor: goes on uninformed; Sensor: exits 3)");
+  cli.add_flag("--resume", options.resume,
+               "continue the run journaled in --out (killed, e.g. by SIGKILL) with the same scenario, --set, framework, "
+               "seed and session");
   cli.add_option("--session", options.session, "pair only with a peer started with the same --session NAME");
   cli.add_option("--wait-for-readers", options.waitForReaders,
                  "before the first step, wait (up to --handshake-timeout) until this program's data topic "
@@ -52,7 +57,8 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (!peers.empty()) options.peers = peers;
   if (!security.empty()) options.security = security;
   if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
-  if (!(options.peerTimeoutSeconds > 0.0)) throw std::invalid_argument("--peer-timeout must be positive");
+  if (!(options.peerTimeoutSeconds >= kMinPeerTimeoutSeconds && options.peerTimeoutSeconds <= kMaxPeerTimeoutSeconds))
+    throw std::invalid_argument("--peer-timeout must be in 1..3600 seconds, got " + std::to_string(options.peerTimeoutSeconds));
   if (options.waitForReaders < 1 || options.waitForReaders > 64)
     throw std::invalid_argument("--wait-for-readers must be in 1..64, got " + std::to_string(options.waitForReaders));
   if (program == "mapcomm-actor" && cli.count("--view") && (options.viewPort < 1 || options.viewPort > 65535))

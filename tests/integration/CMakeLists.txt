@@ -26,6 +26,11 @@ set(MAPCOMM_SYSTEM_TESTS
   secure_rejects_outsiders
   secure_capture_no_plaintext
   secure_bad_files
+  sensor_resumed_same_result
+  actor_resumed_same_result
+  run_resume_same_result
+  sensor_stall_actor_takes_it_back
+  resume_refuses_other_runs
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

@@ -4,7 +4,7 @@
 source "$(dirname "$0")/common.sh"
 timeout 120 "$TBIN/mapcomm-fake-sensor" "$SCENARIO" 1 $DOMAIN die-after 12 > "$WORK/fake.log" 2>&1 &
 fake=$!
-timeout 120 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a" --set channel.timeout=1 > "$WORK/actor.log" 2>&1 || { cat "$WORK/actor.log"; fail "actor failed"; }
+timeout 120 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a" --set channel.timeout=1 --peer-timeout 2 > "$WORK/actor.log" 2>&1 || { cat "$WORK/actor.log"; fail "actor failed"; }
 wait $fake 2>/dev/null || true
 cat "$WORK/actor.log"
 [ "$(json "$WORK/a/summary.json" reached_goal)" = "True" ] || fail "goal not reached"

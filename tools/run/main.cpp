@@ -1,7 +1,8 @@
 // mapcomm-run: launches mapcomm-sensor (AS, FI) and mapcomm-actor as child processes on this
 // host, waits for both with a timeout, and leaves the results in the output folder:
 // summary.json, steps.csv, estimate.csv, final_map.png, sensor_steps.csv, sensor_summary.json,
-// actor.log and sensor.log.
+// actor.log and sensor.log. --resume continues a run killed in that folder from the programs'
+// journals (docs/protocol.md, "Restart").
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -21,8 +22,10 @@
 #include "ResultsMerge.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Scenario.hpp"
+#include "mapcomm/io/Journal.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsConfig.hpp"
 #include "mapcomm/transport/SecurityFiles.hpp"
@@ -59,7 +62,10 @@ struct Child {
   bool exited = false;
 };
 
-Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log) {
+// Starts `program` with its stdout and stderr in `log` (appended to with `appendLog`: a resumed run
+// keeps the killed run's log before its own).
+Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log,
+            bool appendLog) {
   std::vector<char*> argv;
   std::vector<std::string> all{program.string()};
   all.insert(all.end(), args.begin(), args.end());
@@ -67,7 +73,7 @@ Child spawn(const std::string& name, const fs::path& program, const std::vector<
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | (appendLog ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   Child child{name};
   const int error = posix_spawn(&child.pid, program.c_str(), &actions, nullptr, argv.data(), environ);
@@ -89,6 +95,17 @@ void stop(Child& c, int signal) {
   if (!c.exited && c.pid > 0) kill(c.pid, signal);
 }
 
+// The --session of the run journaled in `folder` (its Actor's journal, else its Sensor's).
+// Throws std::invalid_argument if neither program left a journal there.
+std::string journalSession(const std::string& folder, mapcomm::Framework framework) {
+  for (const char* role : {"actor", "sensor"}) {
+    if (framework == mapcomm::Framework::Uninformed && std::string(role) == "sensor") continue;
+    const std::string path = (fs::path(folder) / (std::string(role) + ".journal")).string();
+    if (const auto journal = mapcomm::io::readJournal(path)) return journal->header.session;
+  }
+  throw std::invalid_argument("--resume: no journal in " + folder + " (actor.journal, sensor.journal): nothing to resume");
+}
+
 std::string lastLine(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
@@ -103,7 +120,8 @@ int main(int argc, char** argv) {
   CLI::App cli{"mapcomm-run: run the Actor and the Sensor as two processes over DDS on this host"};
   std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session, security;
   int waitForReaders = 1;
-  double handshakeTimeoutSeconds = 0;
+  double handshakeTimeoutSeconds = 0, peerTimeoutSeconds = 0;
+  bool resume = false;
   long long seed = 1;
   double timeoutSeconds = 900;
   int viewPort = 0, viewStepMs = 0;
@@ -125,6 +143,12 @@ int main(int argc, char** argv) {
                  "domain never pair across)");
   cli.add_option("--handshake-timeout", handshakeTimeoutSeconds,
                  "seconds both programs wait for their peer at start-up (default: the programs' own, 30)");
+  cli.add_option("--peer-timeout", peerTimeoutSeconds,
+                 "seconds (1..3600) the surviving program waits for its silent or restarting peer (default: the "
+                 "programs' own, 30)");
+  cli.add_flag("--resume", resume,
+               "continue the run in --out from the programs' journals (both killed, e.g. by SIGKILL or a reboot): "
+               "the same scenario, --set, framework and seed; the session name is the journal's");
   cli.add_option("--wait-for-readers", waitForReaders,
                  "the Sensor waits until the abstraction topic has N readers before its first abstraction: the "
                  "Actor plus N-1 monitors or recorders");
@@ -150,12 +174,24 @@ int main(int argc, char** argv) {
       mapcomm::transport::resolveSecurityFiles(security, "actor");
       common.insert(common.end(), {"--security", fs::absolute(security).string()});
     }
+    if (resume) {  // the session the journals were made with (the programs refuse any other)
+      const std::string journaled = journalSession(outDir, f);
+      if (!session.empty() && session != journaled)
+        throw std::invalid_argument("--session '" + session + "' differs from the journals' session '" + journaled + "' in " + outDir);
+      session = journaled;
+    }
     if (session.empty()) session = "run-" + std::to_string(getpid()) + "-" + std::to_string(std::random_device{}());
     common.insert(common.end(), {"--session", session});
     if (handshakeTimeoutSeconds != 0) {
       if (!(handshakeTimeoutSeconds > 0)) throw std::invalid_argument("--handshake-timeout must be positive");
       common.insert(common.end(), {"--handshake-timeout", std::to_string(handshakeTimeoutSeconds)});
     }
+    if (peerTimeoutSeconds != 0) {
+      if (!(peerTimeoutSeconds >= mapcomm::app::kMinPeerTimeoutSeconds && peerTimeoutSeconds <= mapcomm::app::kMaxPeerTimeoutSeconds))
+        throw std::invalid_argument("--peer-timeout must be in 1..3600 seconds, got " + std::to_string(peerTimeoutSeconds));
+      common.insert(common.end(), {"--peer-timeout", std::to_string(peerTimeoutSeconds)});
+    }
+    if (resume) common.push_back("--resume");
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
 
@@ -164,11 +200,11 @@ int main(int argc, char** argv) {
     if (f != mapcomm::Framework::Uninformed) {
       std::vector<std::string> sensorArgs = common;
       sensorArgs.insert(sensorArgs.end(), {"--wait-for-readers", std::to_string(waitForReaders)});
-      children.push_back(spawn("sensor", binDir / "mapcomm-sensor", sensorArgs, fs::path(outDir) / "sensor.log"));
+      children.push_back(spawn("sensor", binDir / "mapcomm-sensor", sensorArgs, fs::path(outDir) / "sensor.log", resume));
     }
     std::vector<std::string> actorArgs = common;
     if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
-    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log", resume));
     if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
     bool timedOut = false;

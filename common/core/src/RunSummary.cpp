@@ -18,6 +18,18 @@ Percentiles percentiles(std::vector<double> samples) {
   return out;
 }
 
+std::vector<StepRange> stepRanges(const std::vector<int>& steps) {
+  std::vector<StepRange> ranges;
+  for (int s : steps) {
+    if (!ranges.empty() && ranges.back().last + 1 == s) {
+      ranges.back().last = s;
+    } else {
+      ranges.push_back(StepRange{s, s});
+    }
+  }
+  return ranges;
+}
+
 RunSummary summarise(const std::vector<StepRecord>& steps, const std::string& framework, std::uint64_t seed,
                      bool reachedGoal, double accumulatedCost) {
   RunSummary summary;

@@ -9,6 +9,10 @@
 
 namespace mapcomm::app {
 
+/// --peer-timeout's range, seconds (mapcomm-run checks the same before it starts anything).
+inline constexpr double kMinPeerTimeoutSeconds = 1.0;
+inline constexpr double kMaxPeerTimeoutSeconds = 3600.0;
+
 struct RunOptions {
   std::string scenarioFile;
   Framework framework = Framework::AbstractionSelection;
@@ -21,7 +25,8 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key=value
   std::string logLevel = "info";
   double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
-  double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
+  double peerTimeoutSeconds = 30.0;       // how long the surviving side waits for its peer (1..3600 s)
+  bool resume = false;                    // --resume: continue the run journaled in outDir
   std::string session;                    // --session NAME: pair only with a peer of that name
   int waitForReaders = 1;                 // readers each data writer waits for before the run
   int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none

@@ -71,6 +71,10 @@ class ActorAgent {
   /// Whether this step is an exchange with the Sensor: every step but in ASW, where the last
   /// abstraction named the next exchange's step. Between exchanges nobody sends or waits.
   bool exchangeDue() const { return framework_ != Framework::WireAware || static_cast<std::uint32_t>(step_) == nextExchange_; }
+  /// Makes the coming step an exchange (ASW: whatever the last abstraction named), for an Actor
+  /// that lost its Sensor and offers it an exchange at every step until it answers again
+  /// (docs/protocol.md, "Restart"). Call before beginStep. AS and FI exchange every step anyway.
+  void exchangeNow() { nextExchange_ = static_cast<std::uint32_t>(step_); }
   /// The plan's body on the wire, coded against the plan the acknowledged abstraction answered.
   /// Precondition: `plan` came from beginStep() or finishedPacket() of this agent.
   PlanFrame encodePlan(const PlanPacket& plan) const;

@@ -15,6 +15,15 @@ struct Percentiles {
 /// Nearest-rank percentiles of `samples` (zeros if empty).
 Percentiles percentiles(std::vector<double> samples);
 
+/// Steps first..last, both included.
+struct StepRange {
+  int first = 0;
+  int last = 0;
+  bool operator==(const StepRange& o) const { return first == o.first && last == o.last; }
+};
+/// The runs of consecutive numbers in `steps` (ascending, no repeats), as ranges.
+std::vector<StepRange> stepRanges(const std::vector<int>& steps);
+
 struct RunSummary {
   std::string framework;
   std::uint64_t seed = 0;
@@ -30,6 +39,9 @@ struct RunSummary {
   int foreignSamples = 0;           // samples of another session (another pair on the domain)
   int planResends = 0;              // plans sent again because no abstraction came in time
   int sensorTimeouts = 0;
+  // Steps the Actor ran without its Sensor (none answered, it fell silent or was gone) before the
+  // Sensor's horizon, as ranges; empty in U and in a run where the Sensor answered throughout.
+  std::vector<StepRange> sensorGaps;
   Percentiles decoderMs, encoderMs, plannerMs;
 };
 

@@ -1,0 +1,130 @@
+#include "mapcomm/app/RunJournal.hpp"
+
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "mapcomm/app/Log.hpp"
+#include "mapcomm/core/RunSummary.hpp"
+
+namespace mapcomm::app {
+namespace {
+
+constexpr std::uint8_t kResync = 1, kWithoutSensor = 2, kApplied = 4;
+
+void putCounters(io::JournalRecordWriter& w, const ActorCounters& c) {
+  w.i32(c.rejectedSamples).i32(c.duplicateSamples).i32(c.planResends).i32(c.sensorTimeouts).i32(c.foreignSamples);
+}
+
+ActorCounters getCounters(io::JournalRecordReader& r) {
+  ActorCounters c;
+  c.rejectedSamples = r.i32();
+  c.duplicateSamples = r.i32();
+  c.planResends = r.i32();
+  c.sensorTimeouts = r.i32();
+  c.foreignSamples = r.i32();
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeRecord(const PairedRecord& r) {
+  io::JournalRecordWriter w;
+  w.u32(r.partnerNonce).u32(r.sessionId).u32(r.partnerSeed);
+  return w.data();
+}
+
+std::vector<std::uint8_t> encodeRecord(const ActorStepRecord& r) {
+  io::JournalRecordWriter w;
+  const std::uint8_t flags = (r.resync ? kResync : 0) | (r.withoutSensor ? kWithoutSensor : 0) | (r.applied ? kApplied : 0);
+  w.u32(r.step).u8(flags);
+  if (r.applied) w.u32(r.applied->step).bytes(r.applied->payload);
+  w.u32(r.serializedBytes);
+  putCounters(w, r.counters);
+  return w.data();
+}
+
+std::vector<std::uint8_t> encodeRecord(const SensorAnsweredRecord& r) {
+  io::JournalRecordWriter w;
+  w.u32(r.plan.step).bytes(r.plan.body).f64(r.encoderMs).u32(r.payloadCrc);
+  return w.data();
+}
+
+PairedRecord decodePairedRecord(const io::JournalRecord& record, const std::string& what) {
+  io::JournalRecordReader r(record.data, what);
+  PairedRecord p;
+  p.partnerNonce = r.u32();
+  p.sessionId = r.u32();
+  p.partnerSeed = r.u32();
+  r.finish();
+  return p;
+}
+
+ActorStepRecord decodeActorStepRecord(const io::JournalRecord& record, const std::string& what) {
+  io::JournalRecordReader r(record.data, what);
+  ActorStepRecord s;
+  s.step = r.u32();
+  const std::uint8_t flags = r.u8();
+  s.resync = flags & kResync;
+  s.withoutSensor = flags & kWithoutSensor;
+  if (flags & kApplied) {
+    AbstractionPacket packet;
+    packet.step = r.u32();
+    packet.payload = r.bytes();
+    s.applied = std::move(packet);
+  }
+  s.serializedBytes = r.u32();
+  s.counters = getCounters(r);
+  r.finish();
+  return s;
+}
+
+SensorAnsweredRecord decodeSensorAnsweredRecord(const io::JournalRecord& record, const std::string& what) {
+  io::JournalRecordReader r(record.data, what);
+  SensorAnsweredRecord a;
+  a.plan.step = r.u32();
+  a.plan.body = r.bytes();
+  a.encoderMs = r.f64();
+  a.payloadCrc = r.u32();
+  r.finish();
+  return a;
+}
+
+std::uint32_t payloadCrc(const std::vector<std::uint8_t>& payload) {
+  return io::crc32Of(payload.data(), payload.size());
+}
+
+OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header) {
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir + ": cannot create output folder: " + error.message());
+  const std::string path = (std::filesystem::path(options.outDir) / (header.role + ".journal")).string();
+  if (options.resume) {
+    std::optional<io::JournalContents> contents = io::readJournal(path);
+    if (contents) {
+      if (auto why = io::journalMismatch(header, contents->header))
+        throw std::invalid_argument("cannot --resume from " + path + ": " + *why);
+      if (contents->tornBytes > 0)
+        logWarn(path + ": dropped a torn last record (" + std::to_string(contents->tornBytes) +
+                " bytes); resuming from the last whole one");
+      logInfo("resuming from " + path + " (" + std::to_string(contents->records.size()) + " records)");
+      io::JournalWriter writer = io::JournalWriter::resume(path, *contents);
+      io::JournalHeader kept = contents->header;
+      return OpenedJournal{std::move(writer), kept, std::move(contents)};
+    }
+    logWarn("--resume: no journal in " + options.outDir + " (" + path + "): the run had not started; starting afresh");
+  }
+  return OpenedJournal{io::JournalWriter::create(path, header), header, std::nullopt};
+}
+
+std::string journalCost(const io::JournalWriter& writer) {
+  const std::vector<double>& ms = writer.appendMs();
+  const Percentiles p = percentiles(ms);
+  std::ostringstream out;
+  out << writer.appended() << " journal records, append+fdatasync p50 " << p.p50 << " ms, p99 " << p.p99 << " ms, total "
+      << std::accumulate(ms.begin(), ms.end(), 0.0) << " ms";
+  return out.str();
+}
+
+}  // namespace mapcomm::app

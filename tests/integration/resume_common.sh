@@ -1,0 +1,79 @@
+# Helpers of the restart tests (sourced after common.sh): a pair of programs started by hand on
+# the test's domain, one of them killed with SIGKILL and resumed from its journal, and the
+# comparison with the uninterrupted run of the same test.
+SEED=5
+# Per run: its own --session, so that a lingering process of an earlier run never pairs with it.
+args() {  # args NAME FRAMEWORK [extra flags...]
+  local name=$1 f=$2; shift 2
+  echo --scenario "$SCENARIO" --framework "$f" --seed $SEED --session "$name" --handshake-timeout 30 "$@"
+}
+
+# baseline FRAMEWORK: the uninterrupted pair, in $WORK/base-FRAMEWORK/{a,s}.
+baseline() {
+  local f=$1 out=$WORK/base-$1
+  mkdir -p "$out"
+  timeout 120 "$BIN/mapcomm-sensor" $(args base-$f $f) --out "$out/s" > "$out/sensor.log" 2>&1 &
+  local s=$!
+  timeout 120 "$BIN/mapcomm-actor" $(args base-$f $f) --out "$out/a" > "$out/actor.log" 2>&1 || { cat "$out/actor.log"; fail "baseline $f: actor"; }
+  wait $s || { cat "$out/sensor.log"; fail "baseline $f: sensor"; }
+  [ "$(json "$out/a/summary.json" sensor_gaps)" = "[]" ] || fail "baseline $f: sensor_gaps not empty"
+  [ "$(json "$out/a/summary.json" reached_goal)" = "True" ] || fail "baseline $f: goal not reached"
+}
+
+# same_results BASE_ACTOR BASE_SENSOR RUN_ACTOR RUN_SENSOR: the run's Actor and Sensor results
+# (folders) equal the uninterrupted run's, timings and counters of resends aside.
+same_results() {
+  local ba=$1 bs=$2 ra=$3 rs=$4
+  # step, positions, goal, sensor position, theta, k, bits, payload bytes, packed bytes, entered cost, exchange, interval
+  diff <(cut -d, -f1-12,16-18 "$ba/steps.csv") <(cut -d, -f1-12,16-18 "$ra/steps.csv") > "$ra/steps.diff" ||
+    { head -5 "$ra/steps.diff"; return 1; }
+  local key
+  for key in steps reached_goal accumulated_cost bits_total payload_bytes_total packed_bytes_total messages sensor_gaps; do
+    [ "$(json "$ba/summary.json" $key)" = "$(json "$ra/summary.json" $key)" ] ||
+      { echo "$key: $(json "$ba/summary.json" $key) uninterrupted, $(json "$ra/summary.json" $key) resumed"; return 1; }
+  done
+  cmp -s "$ba/estimate.csv" "$ra/estimate.csv" || { echo "final estimates differ"; return 1; }
+  # The Sensor's side: step, position, theta, payload and CDR bytes, J(theta) of every template.
+  diff <(cut -d, -f1-6,8 "$bs/sensor_steps.csv") <(cut -d, -f1-6,8 "$rs/sensor_steps.csv") > "$ra/sensor.diff" ||
+    { echo "sensor_steps.csv differs:"; head -5 "$ra/sensor.diff"; return 1; }
+}
+same_as_baseline() { same_results "$WORK/base-$2/a" "$WORK/base-$2/s" "$1/a" "$1/s"; }  # RUN_DIR FRAMEWORK
+
+# kill_and_resume VICTIM FRAMEWORK POINT: runs the pair with MAPCOMM_TEST_CRASH=POINT for VICTIM
+# (actor|sensor), checks it died of SIGKILL, resumes it with --resume (POINT "external:N": the
+# test kills it itself, with kill -9, after its log shows step N), and compares with the baseline.
+kill_and_resume() {
+  local victim=$1 f=$2 point=$3 name="$1-$2-${3//:/-}"
+  local out=$WORK/$name other
+  mkdir -p "$out"
+  [ "$victim" = actor ] && other=sensor || other=actor
+  local crash=$point extra=()
+  [[ $point == external:* ]] && { crash=""; extra=(--log-level debug); }
+  timeout 120 "$BIN/mapcomm-$other" $(args $name $f) --out "$out/${other:0:1}" > "$out/$other.log" 2>&1 &
+  local survivor=$!
+  MAPCOMM_TEST_CRASH=$crash timeout 120 "$BIN/mapcomm-$victim" $(args $name $f) "${extra[@]}" --out "$out/${victim:0:1}" \
+    > "$out/$victim-1.log" 2>&1 &
+  local first=$!
+  if [[ $point == external:* ]]; then
+    local pattern
+    [ "$victim" = actor ] && pattern="^mapcomm-actor: debug: step ${point#external:} " || pattern="^mapcomm-sensor: debug: answered step ${point#external:} "
+    for _ in $(seq 600); do grep -q "$pattern" "$out/$victim-1.log" 2>/dev/null && break; sleep 0.02; done
+    pkill -KILL -P $first 2>/dev/null || true  # the program, child of `timeout`
+  fi
+  set +e
+  wait $first; local rc=$?
+  set -e
+  [ $rc = 137 ] || { cat "$out/$victim-1.log"; fail "$name: the first $victim exited $rc, not killed by SIGKILL"; }
+  timeout 120 "$BIN/mapcomm-$victim" $(args $name $f) --resume --out "$out/${victim:0:1}" > "$out/$victim-2.log" 2>&1 ||
+    { cat "$out/$victim-2.log"; fail "$name: the resumed $victim failed"; }
+  wait $survivor || { cat "$out/$other.log"; fail "$name: the surviving $other failed"; }
+  same_as_baseline "$out" $f || { tail -5 "$out/$victim-2.log"; fail "$name: the resumed run differs from the uninterrupted one"; }
+  echo "$name: identical to the uninterrupted run ($(json "$out/a/summary.json" steps) steps, $(json "$out/a/summary.json" messages) messages)"
+  IDENTICAL=$((IDENTICAL + 1))
+}
+IDENTICAL=0
+
+# Steps of a baseline: the last step of the Actor, the Sensor's answered steps (ASW: the exchanges).
+last_actor_step() { tail -1 "$WORK/base-$1/a/steps.csv" | cut -d, -f1; }
+answered_step() { sed -n "$(( $2 + 2 ))p" "$WORK/base-$1/s/sensor_steps.csv" | cut -d, -f1; }  # the Nth (0-based)
+last_answered_step() { tail -1 "$WORK/base-$1/s/sensor_steps.csv" | cut -d, -f1; }
