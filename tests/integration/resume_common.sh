@@ -16,8 +16,8 @@ baseline() {
   local s=$!
   timeout 120 "$BIN/mapcomm-actor" $(args base-$f $f) --out "$out/a" > "$out/actor.log" 2>&1 || { cat "$out/actor.log"; fail "baseline $f: actor"; }
   wait $s || { cat "$out/sensor.log"; fail "baseline $f: sensor"; }
-  [ "$(json "$out/a/summary.json" sensor_gaps)" = "[]" ] || fail "baseline $f: sensor_gaps not empty"
-  [ "$(json "$out/a/summary.json" reached_goal)" = "True" ] || fail "baseline $f: goal not reached"
+  python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); sys.exit(0 if s["sensor_gaps"] == [] and s["reached_goal"] else 1)' \
+    "$out/a/summary.json" || fail "baseline $f: a sensor gap, or the goal not reached"
 }
 
 # same_results BASE_ACTOR BASE_SENSOR RUN_ACTOR RUN_SENSOR: the run's Actor and Sensor results
@@ -27,11 +27,14 @@ same_results() {
   # step, positions, goal, sensor position, theta, k, bits, payload bytes, packed bytes, entered cost, exchange, interval
   diff <(cut -d, -f1-12,16-18 "$ba/steps.csv") <(cut -d, -f1-12,16-18 "$ra/steps.csv") > "$ra/steps.diff" ||
     { head -5 "$ra/steps.diff"; return 1; }
-  local key
-  for key in steps reached_goal accumulated_cost bits_total payload_bytes_total packed_bytes_total messages sensor_gaps; do
-    [ "$(json "$ba/summary.json" $key)" = "$(json "$ra/summary.json" $key)" ] ||
-      { echo "$key: $(json "$ba/summary.json" $key) uninterrupted, $(json "$ra/summary.json" $key) resumed"; return 1; }
-  done
+  python3 - "$ba/summary.json" "$ra/summary.json" <<'PY' || return 1
+import json, sys
+base, run = (json.load(open(f)) for f in sys.argv[1:3])
+for key in ("steps", "reached_goal", "accumulated_cost", "bits_total", "payload_bytes_total", "packed_bytes_total",
+            "messages", "sensor_gaps"):
+    if base[key] != run[key]:
+        sys.exit("%s: %s uninterrupted, %s resumed" % (key, base[key], run[key]))
+PY
   cmp -s "$ba/estimate.csv" "$ra/estimate.csv" || { echo "final estimates differ"; return 1; }
   # The Sensor's side: step, position, theta, payload and CDR bytes, J(theta) of every template.
   diff <(cut -d, -f1-6,8 "$bs/sensor_steps.csv") <(cut -d, -f1-6,8 "$rs/sensor_steps.csv") > "$ra/sensor.diff" ||
@@ -68,7 +71,7 @@ kill_and_resume() {
     { cat "$out/$victim-2.log"; fail "$name: the resumed $victim failed"; }
   wait $survivor || { cat "$out/$other.log"; fail "$name: the surviving $other failed"; }
   same_as_baseline "$out" $f || { tail -5 "$out/$victim-2.log"; fail "$name: the resumed run differs from the uninterrupted one"; }
-  echo "$name: identical to the uninterrupted run ($(json "$out/a/summary.json" steps) steps, $(json "$out/a/summary.json" messages) messages)"
+  echo "$name: identical to the uninterrupted run ($(grep -c . "$out/a/steps.csv") steps.csv lines, $(grep -c . "$out/s/sensor_steps.csv") sensor_steps.csv lines)"
   IDENTICAL=$((IDENTICAL + 1))
 }
 IDENTICAL=0

@@ -13,6 +13,7 @@ expect_refusal() {  # expect_refusal WHAT PATTERN COMMAND...
   echo "$what: refused ($(grep -m1 -- "$pattern" "$WORK/refused.log"))"
 }
 u=(--scenario "$SCENARIO" --framework u --seed 5)
+u6=(--scenario "$SCENARIO" --framework u --seed 6)
 timeout 60 "$BIN/mapcomm-actor" "${u[@]}" --out "$WORK/base" > /dev/null 2>&1 || fail "uninterrupted U run"
 set +e
 MAPCOMM_TEST_CRASH=step:20 timeout 60 "$BIN/mapcomm-actor" "${u[@]}" --out "$WORK/torn" > /dev/null 2>&1
@@ -21,7 +22,7 @@ set -e
 [ $rc = 137 ] || fail "the crash point did not kill the Actor (exit $rc)"
 cp "$WORK/torn/actor.journal" "$WORK/whole.journal"
 truncate -s -3 "$WORK/torn/actor.journal"  # the last step record loses its last bytes
-expect_refusal "another seed" "seed differs (journal 5, this run 6)" "$BIN/mapcomm-actor" "${u[@]}" --seed 6 --resume --out "$WORK/torn"
+expect_refusal "another seed" "seed differs (journal 5, this run 6)" "$BIN/mapcomm-actor" "${u6[@]}" --resume --out "$WORK/torn"
 expect_refusal "another scenario" "scenario (hash" "$BIN/mapcomm-actor" "${u[@]}" --set actor.noise_variance=2e-3 --resume --out "$WORK/torn"
 expect_refusal "another framework" "framework differs" "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --seed 5 --resume --out "$WORK/torn"
 mkdir -p "$WORK/swapped" && cp "$WORK/whole.journal" "$WORK/swapped/sensor.journal"

@@ -10,6 +10,6 @@ kill_and_resume sensor as step:0
 kill_and_resume sensor as "step:$(last_answered_step as)"
 kill_and_resume sensor fi sent:9
 kill_and_resume sensor asw "step:$(answered_step asw 3)"
-kill_and_resume sensor asw external:12
+kill_and_resume sensor asw "external:$(answered_step asw 6)"
 echo "sensor: $IDENTICAL of 6 resumed runs identical to the uninterrupted ones"
 [ $IDENTICAL = 6 ] || fail "not all identical"
