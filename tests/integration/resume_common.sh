@@ -51,7 +51,13 @@ kill_and_resume() {
   mkdir -p "$out"
   [ "$victim" = actor ] && other=sensor || other=actor
   local crash=$point extra=()
-  [[ $point == external:* ]] && { crash=""; extra=(--log-level debug); }
+  if [[ $point == external:* ]]; then
+    crash=""
+    extra=(--log-level debug)
+    # An Actor's step takes a few ms: slowed to 30 ms a step (a live view nobody watches), the kill
+    # lands within a few steps of the one named, not past the Sensor's horizon.
+    [ "$victim" = actor ] && extra+=(--view "$(free_port)" --view-step-ms 30)
+  fi
   timeout 120 "$BIN/mapcomm-$other" $(args $name $f) --out "$out/${other:0:1}" > "$out/$other.log" 2>&1 &
   local survivor=$!
   MAPCOMM_TEST_CRASH=$crash timeout 120 "$BIN/mapcomm-$victim" $(args $name $f) "${extra[@]}" --out "$out/${victim:0:1}" \
@@ -69,12 +75,14 @@ kill_and_resume() {
   [ $rc = 137 ] || { cat "$out/$victim-1.log"; fail "$name: the first $victim exited $rc, not killed by SIGKILL"; }
   timeout 120 "$BIN/mapcomm-$victim" $(args $name $f) --resume --out "$out/${victim:0:1}" > "$out/$victim-2.log" 2>&1 ||
     { cat "$out/$victim-2.log"; fail "$name: the resumed $victim failed"; }
+  grep -h "replayed" "$out/$victim-2.log" | sed "s/^/  $name: /"
   wait $survivor || { cat "$out/$other.log"; fail "$name: the surviving $other failed"; }
   same_as_baseline "$out" $f || { tail -5 "$out/$victim-2.log"; fail "$name: the resumed run differs from the uninterrupted one"; }
   echo "$name: identical to the uninterrupted run ($(grep -c . "$out/a/steps.csv") steps.csv lines, $(grep -c . "$out/s/sensor_steps.csv") sensor_steps.csv lines)"
   IDENTICAL=$((IDENTICAL + 1))
 }
 IDENTICAL=0
+free_port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 
 # Steps of a baseline: the last step of the Actor, the Sensor's answered steps (ASW: the exchanges).
 last_actor_step() { tail -1 "$WORK/base-$1/a/steps.csv" | cut -d, -f1; }

@@ -10,7 +10,6 @@
 source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/resume_common.sh"
 baseline as
-port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 wait_answered() {  # wait_answered LOG STEP
   for _ in $(seq 600); do grep -q "^mapcomm-sensor: debug: answered step $2 " "$1" 2>/dev/null && return 0; sleep 0.02; done
   fail "the Sensor never answered step $2"
@@ -48,7 +47,7 @@ echo "short stall: identical to the uninterrupted run, both exited 0"
 out=$WORK/long; mkdir -p "$out"
 timeout 120 "$BIN/mapcomm-sensor" $(args long as --peer-timeout 10) --log-level debug --out "$out/s" > "$out/sensor.log" 2>&1 &
 sensor=$!
-timeout 120 "$BIN/mapcomm-actor" $(args long as --peer-timeout 1) --view "$(port)" --view-step-ms 100 --out "$out/a" > "$out/actor.log" 2>&1 &
+timeout 120 "$BIN/mapcomm-actor" $(args long as --peer-timeout 1) --view "$(free_port)" --view-step-ms 100 --out "$out/a" > "$out/actor.log" 2>&1 &
 actor=$!
 wait_answered "$out/sensor.log" 8
 pkill -STOP -P $sensor; sleep 2.5; pkill -CONT -P $sensor
@@ -59,7 +58,7 @@ grep -q "the Sensor is back" "$out/actor.log" || fail "long stall: no log line f
 
 # 3. A restart after the Actor gave up.
 out=$WORK/restart; mkdir -p "$out"
-timeout 120 "$BIN/mapcomm-actor" $(args restart as --peer-timeout 1) --view "$(port)" --view-step-ms 100 --out "$out/a" > "$out/actor.log" 2>&1 &
+timeout 120 "$BIN/mapcomm-actor" $(args restart as --peer-timeout 1) --view "$(free_port)" --view-step-ms 100 --out "$out/a" > "$out/actor.log" 2>&1 &
 actor=$!
 set +e
 MAPCOMM_TEST_CRASH=step:8 timeout 120 "$BIN/mapcomm-sensor" $(args restart as) --out "$out/s" > "$out/sensor-1.log" 2>&1
