@@ -5,10 +5,11 @@ source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/resume_common.sh"
 timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/base" > "$WORK/base.log" ||
   { cat "$WORK/base.log"; fail "uninterrupted mapcomm-run"; }
-timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/run" --log-level debug > "$WORK/run-1.log" &
+"$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/run" --log-level debug --timeout 100 > "$WORK/run-1.log" &
 run=$!
 for _ in $(seq 600); do grep -q "^mapcomm-actor: debug: step 10 " "$WORK/run/actor.log" 2>/dev/null && break; sleep 0.02; done
-for child in $(pgrep -P $run); do kill -KILL $child; done  # both programs at once, mapcomm-run goes on
+children=$(pgrep -P $run) || fail "mapcomm-run has no programs running"
+kill -KILL $children  # both programs at once (mapcomm-run goes on, and sees them die)
 set +e
 wait $run; rc=$?
 set -e
@@ -16,6 +17,8 @@ set -e
 timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/run" --resume > "$WORK/run-2.log" ||
   { cat "$WORK/run-2.log" "$WORK/run/actor.log" "$WORK/run/sensor.log"; fail "mapcomm-run --resume"; }
 same_results "$WORK/base" "$WORK/base" "$WORK/run" "$WORK/run" || fail "the resumed run differs from the uninterrupted one"
-grep -q "replayed" "$WORK/run/actor.log" || fail "the Actor did not resume from its journal"
-grep -q "replayed" "$WORK/run/sensor.log" || fail "the Sensor did not resume from its journal"
+grep "replayed" "$WORK/run/actor.log" || fail "the Actor did not resume from its journal"
+grep "replayed" "$WORK/run/sensor.log" || fail "the Sensor did not resume from its journal"
+steps=$(( $(grep -c . "$WORK/base/steps.csv") - 1 ))
+grep -q "replayed $steps steps" "$WORK/run/actor.log" && fail "the Actor had finished its $steps steps before it was killed"
 echo "mapcomm-run --resume: identical to the uninterrupted run ($(json "$WORK/run/summary.json" steps) steps)"
