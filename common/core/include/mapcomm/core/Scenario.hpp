@@ -49,7 +49,7 @@ struct SensorParams {
 
 struct ChannelParams {
   double noiseVariance = 1e-4;  // V^S per compressed cell, > 0
-  double timeoutSeconds = 2.0;  // how long the Actor waits for an abstraction
+  double timeoutSeconds = 2.0;  // s of silence before the Actor counts a sensor timeout (it waits up to --peer-timeout)
   double resendSeconds = 0.05;  // a side resends its unanswered sample after this (docs/protocol.md)
 };
 
