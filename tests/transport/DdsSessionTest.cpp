@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -29,6 +30,7 @@
 
 #include "DdsSessionTestAccess.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/Handshake.hpp"
 #include "mapcomm/transport/WireCodec.hpp"
 #include "mapcommPubSubTypes.h"
 
@@ -529,4 +531,63 @@ TEST_F(DdsSessionTest, MalformedCdrIsDroppedNotThrown) {
 
   raw->delete_contained_entities();
   factory->delete_participant(raw);
+}
+
+// Restart (docs/protocol.md): the Sensor's process dies; a new one with the same nonce re-runs the
+// handshake for its Actor only, and the Actor's PartnerWatch rebinds the session to the new
+// participant (same session id), after which data flows both ways again. A Sensor of another
+// nonce is never taken.
+TEST_F(DdsSessionTest, RestartedPartnerIsTakenBackWithTheSameSession) {
+  DdsSession actor(Role::Actor, loopbackConfig());
+  std::optional<DdsSession> sensor;
+  sensor.emplace(Role::Sensor, loopbackConfig());
+  HandshakeResult sensorSide;
+  std::thread first([&] { sensorSide = handshake(*sensor, hello("sensor"), within(kMatchTimeout)); });
+  const HandshakeResult actorSide = handshake(actor, hello("actor"), within(kMatchTimeout));
+  first.join();
+  ASSERT_EQ(actorSide.outcome, HandshakeOutcome::Accepted);
+  ASSERT_EQ(sensorSide.outcome, HandshakeOutcome::Accepted);
+  const std::uint32_t session = actorSide.session;
+  PartnerWatch watch(actor, actorSide.mine, hello("sensor").nonce, session, actorSide.peerKey);
+  EXPECT_FALSE(watch.poll(within(100ms))) << "nothing changed yet";
+
+  sensor.reset();  // the Sensor's process is gone
+  // An unrelated Sensor (another nonce) appears first: not our partner.
+  DdsSession stranger(Role::Sensor, loopbackConfig());
+  HelloInfo strangerHello = hello("sensor");
+  strangerHello.nonce = 99;
+  stranger.sendHello(strangerHello);
+  // The restarted Sensor: same nonce, resumed at step 7, pairing only with its Actor.
+  sensor.emplace(Role::Sensor, loopbackConfig());
+  HelloInfo resumed = hello("sensor");
+  resumed.step = 7;
+  std::thread second([&] { sensorSide = handshake(*sensor, resumed, within(kMatchTimeout), hello("actor").nonce); });
+  bool rebound = false;
+  for (auto until = std::chrono::steady_clock::now() + kMatchTimeout; !rebound && std::chrono::steady_clock::now() < until;) {
+    rebound = watch.poll(within(kMatchTimeout));
+    if (!rebound) std::this_thread::sleep_for(20ms);
+  }
+  second.join();
+  ASSERT_TRUE(rebound) << "the Actor never took its restarted Sensor back";
+  ASSERT_EQ(sensorSide.outcome, HandshakeOutcome::Accepted);
+  EXPECT_EQ(sensorSide.session, session) << "the session id is a mix of the two nonces, unchanged";
+  EXPECT_EQ(sensorSide.peerKey, actor.participantKey());
+  EXPECT_EQ(watch.partnerStep(), 7u);
+
+  actor.sendPlan(plan(7));
+  PlanFrame gotPlan;
+  ReceiveStatus status = sensor->receivePlan(gotPlan, within(kReceiveTimeout));
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(gotPlan.step, 7u);
+  sensor->sendAbstraction(abstraction(7, 3));
+  AbstractionPacket got;
+  status = actor.receiveAbstraction(got, within(kReceiveTimeout));
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got.step, 7u);
+  // The stranger's samples (another session) are foreign to the rebound Actor.
+  stranger.bindPartner(actor.participantKey(), session ^ 1u);
+  stranger.sendAbstraction(abstraction(7, 3));
+  status = actor.receiveAbstraction(got, within(500ms));
+  EXPECT_EQ(status.code, ReceiveCode::Timeout);
+  EXPECT_FALSE(watch.poll(within(100ms))) << "the stranger's hello must not rebind";
 }
