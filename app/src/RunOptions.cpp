@@ -4,9 +4,17 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace mapcomm::app {
+
+void checkPeerTimeout(double seconds) {
+  if (seconds >= kMinPeerTimeoutSeconds && seconds <= kMaxPeerTimeoutSeconds) return;
+  std::ostringstream text;
+  text << "--peer-timeout must be in " << kMinPeerTimeoutSeconds << ".." << kMaxPeerTimeoutSeconds << " seconds, got " << seconds;
+  throw std::invalid_argument(text.str());
+}
 
 RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   RunOptions options;
@@ -57,8 +65,7 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (!peers.empty()) options.peers = peers;
   if (!security.empty()) options.security = security;
   if (!(options.handshakeTimeoutSeconds > 0.0)) throw std::invalid_argument("--handshake-timeout must be positive");
-  if (!(options.peerTimeoutSeconds >= kMinPeerTimeoutSeconds && options.peerTimeoutSeconds <= kMaxPeerTimeoutSeconds))
-    throw std::invalid_argument("--peer-timeout must be in 1..3600 seconds, got " + std::to_string(options.peerTimeoutSeconds));
+  checkPeerTimeout(options.peerTimeoutSeconds);
   if (options.waitForReaders < 1 || options.waitForReaders > 64)
     throw std::invalid_argument("--wait-for-readers must be in 1..64, got " + std::to_string(options.waitForReaders));
   if (program == "mapcomm-actor" && cli.count("--view") && (options.viewPort < 1 || options.viewPort > 65535))

@@ -39,5 +39,6 @@ echo "torn journal: resumed from its last whole record, identical to the uninter
 # --peer-timeout out of range.
 expect_refusal "actor --peer-timeout 0" "--peer-timeout must be in 1..3600" "$BIN/mapcomm-actor" "${u[@]}" --peer-timeout 0 --out "$WORK/x"
 expect_refusal "sensor --peer-timeout 4000" "--peer-timeout must be in 1..3600" "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --peer-timeout 4000 --out "$WORK/x"
-expect_refusal "mapcomm-run --peer-timeout 0.5" "--peer-timeout must be in 1..3600" "$BIN/mapcomm-run" "$SCENARIO" --peer-timeout 0.5 --out "$WORK/x"
+expect_refusal "mapcomm-run --peer-timeout 0" "--peer-timeout must be in 1..3600" "$BIN/mapcomm-run" "$SCENARIO" --peer-timeout 0 --out "$WORK/x"
+expect_refusal "mapcomm-run --peer-timeout 0.5" "--peer-timeout must be in 1..3600 seconds, got 0.5" "$BIN/mapcomm-run" "$SCENARIO" --peer-timeout 0.5 --out "$WORK/x"
 expect_refusal "mapcomm-run --resume without journals" "no journal" "$BIN/mapcomm-run" "$SCENARIO" --resume --out "$WORK/empty"

@@ -186,9 +186,8 @@ int main(int argc, char** argv) {
       if (!(handshakeTimeoutSeconds > 0)) throw std::invalid_argument("--handshake-timeout must be positive");
       common.insert(common.end(), {"--handshake-timeout", std::to_string(handshakeTimeoutSeconds)});
     }
-    if (peerTimeoutSeconds != 0) {
-      if (!(peerTimeoutSeconds >= mapcomm::app::kMinPeerTimeoutSeconds && peerTimeoutSeconds <= mapcomm::app::kMaxPeerTimeoutSeconds))
-        throw std::invalid_argument("--peer-timeout must be in 1..3600 seconds, got " + std::to_string(peerTimeoutSeconds));
+    if (cli.count("--peer-timeout")) {
+      mapcomm::app::checkPeerTimeout(peerTimeoutSeconds);
       common.insert(common.end(), {"--peer-timeout", std::to_string(peerTimeoutSeconds)});
     }
     if (resume) common.push_back("--resume");

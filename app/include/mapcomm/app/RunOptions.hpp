@@ -33,6 +33,9 @@ struct RunOptions {
   int viewStepMs = 0;                     // Actor: --view-step-ms, slowest pace for a watcher; 0: full speed
 };
 
+/// Throws std::invalid_argument naming --peer-timeout unless `seconds` is in its range.
+void checkPeerTimeout(double seconds);
+
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
 /// message naming the flag on bad input. `program` is "mapcomm-actor" or "mapcomm-sensor".
 RunOptions parseRunOptions(int argc, char** argv, const std::string& program);
