@@ -46,17 +46,14 @@ class SensorLink {
         peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
 
   /// Sends the plan (again every channel.resend) until the abstraction of its step arrives and
-  /// `apply` accepts it. Waits up to `patience` for a silent Sensor, counting one sensor timeout
-  /// once it has been silent for channel.timeout; when the Sensor comes back from a restart
-  /// (PartnerWatch) the wait starts again, for --peer-timeout.
+  /// `apply` accepts it. Waits up to --peer-timeout for a silent Sensor, counting one sensor
+  /// timeout once it has been silent for channel.timeout; when the Sensor comes back from a
+  /// restart (PartnerWatch) the wait starts again.
+  /// `untilGone`: also stop waiting once the Sensor has left (PartnerWatch::partnerGone).
   template <typename Apply>
-  Outcome exchange(const PlanFrame& frame, Apply apply) {
-    return exchange(frame, apply, peerTimeout_);
-  }
-  template <typename Apply>
-  Outcome exchange(const PlanFrame& frame, Apply apply, milliseconds patience) {
+  Outcome exchange(const PlanFrame& frame, Apply apply, bool untilGone = false) {
     const auto start = steady_clock::now();
-    auto deadline = start + patience;
+    auto deadline = start + peerTimeout_;
     const auto silentAt = start + silent_;
     bool counted = false, first = true;
     while (!app::stopRequested() && steady_clock::now() < deadline) {
@@ -83,7 +80,8 @@ class SensorLink {
           return Outcome::Applied;
         }
       }
-      if (!counted && steady_clock::now() >= silentAt && patience > silent_) {
+      if (untilGone && watch_.partnerGone()) break;
+      if (!counted && steady_clock::now() >= silentAt) {
         counted = true;
         ++counters_.sensorTimeouts;
         app::logWarn("step " + std::to_string(frame.step) + ": no answer within channel.timeout (" +
@@ -121,8 +119,9 @@ class SensorLink {
     return back;
   }
 
-  /// Tells the Sensor it is no longer needed and waits for its "bye" up to channel.timeout (a
-  /// Sensor that restarts meanwhile gets --peer-timeout once it is back).
+  /// Tells the Sensor it is no longer needed and waits for its "bye", like an exchange (a stalled
+  /// or restarting Sensor gets --peer-timeout), but not after the Sensor has left (it answered,
+  /// lingered and exited, and every bye was lost).
   void farewell(const PlanFrame& frame) {
     const int timeouts = counters_.sensorTimeouts;
     exchange(
@@ -131,7 +130,7 @@ class SensorLink {
           if (packet.isBye()) return std::nullopt;
           return Rejection{"expected the Sensor's bye"};
         },
-        silent_);
+        true);
     counters_.sensorTimeouts = timeouts;  // a lost bye changes nothing in the run
   }
 

@@ -77,6 +77,12 @@ void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>&
   io::writeFileAtomically((std::filesystem::path(folder) / "sensor_summary.json").string(), json.str());
 }
 
+// A plan after our last abstraction that does not acknowledge it: the Actor went on without it
+// (we were silent or gone), so the next exchange that abstraction named (ASW) does not hold.
+bool skippedOurLast(const std::optional<AbstractionPacket>& last, const PlanPacket& plan) {
+  return last && plan.step > last->step && plan.ackedStep != last->step;
+}
+
 // What a resumed Sensor rebuilt from its journal.
 struct Replayed {
   std::optional<app::PairedRecord> paired;
@@ -102,7 +108,8 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Sen
         PlanPacket plan;
         if (auto problem = sensor.decodePlan(answered.plan, plan))
           throw std::runtime_error(what + ": the journaled plan does not decode again: " + problem->reason);
-        if (plan.step < sensor.nextExchange() || plan.step >= static_cast<std::uint32_t>(sensor.horizon()) || !out.paired)
+        if ((plan.step < sensor.nextExchange() && !skippedOurLast(out.answered, plan)) ||
+            plan.step >= static_cast<std::uint32_t>(sensor.horizon()) || !out.paired)
           throw std::runtime_error(what + ": a plan for step " + std::to_string(plan.step) + " out of order");
         const AbstractionPacket packet = sensor.respond(plan);
         if (app::payloadCrc(packet.payload) != answered.payloadCrc)
@@ -249,7 +256,7 @@ int run(const app::RunOptions& options) {
       continue;
     }
     const std::uint32_t expected = sensor.nextExchange();
-    if (plan.step < expected) {
+    if (plan.step < expected && !skippedOurLast(answered, plan)) {
       ++counters.rejected;
       app::logWarn("rejected a plan for the past step " + std::to_string(plan.step) + " (expected " +
                    std::to_string(expected) + ")");
@@ -260,7 +267,7 @@ int run(const app::RunOptions& options) {
       app::logWarn("rejected a plan for step " + std::to_string(plan.step) + ": beyond the horizon " + std::to_string(horizon));
       continue;
     }
-    if (plan.step > expected)  // the Actor went on without us (we were silent or gone): join it there
+    if (plan.step != expected)  // the Actor went on without us (we were silent or gone): join it there
       app::logInfo("the Actor is at step " + std::to_string(plan.step) + " (expected " + std::to_string(expected) +
                    "): it went on without the Sensor; answering from there");
     const AbstractionPacket packet = sensor.respond(plan);

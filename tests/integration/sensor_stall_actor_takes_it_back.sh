@@ -10,9 +10,16 @@
 source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/resume_common.sh"
 baseline as
-wait_answered() {  # wait_answered LOG STEP
-  for _ in $(seq 600); do grep -q "^mapcomm-sensor: debug: answered step $2 " "$1" 2>/dev/null && return 0; sleep 0.02; done
-  fail "the Sensor never answered step $2"
+baseline asw
+stall_for() {  # stall_for PID SECONDS: once the program under `timeout` PID has stopped itself, continue it after SECONDS
+  local program
+  for _ in $(seq 1500); do
+    program=$(pgrep -P $1) && [[ $(ps -o stat= -p $program) == T* ]] && break
+    sleep 0.02
+  done
+  [[ $(ps -o stat= -p $program) == T* ]] || fail "the Sensor never reached its stall point"
+  sleep $2
+  kill -CONT $program
 }
 # A step of the Actor informed after its first sensor gap: the Sensor was taken back.
 informed_after_gap() {
@@ -32,29 +39,34 @@ PY
 
 # 1. A short stall.
 out=$WORK/short; mkdir -p "$out"
-timeout 120 "$BIN/mapcomm-sensor" $(args short as --peer-timeout 10) --log-level debug --out "$out/s" > "$out/sensor.log" 2>&1 &
+MAPCOMM_TEST_STALL=sent:8 timeout 120 "$BIN/mapcomm-sensor" $(args short as --peer-timeout 10) --out "$out/s" > "$out/sensor.log" 2>&1 &
 sensor=$!
 timeout 120 "$BIN/mapcomm-actor" $(args short as --peer-timeout 10) --out "$out/a" > "$out/actor.log" 2>&1 &
 actor=$!
-wait_answered "$out/sensor.log" 8
-pkill -STOP -P $sensor; sleep 3; pkill -CONT -P $sensor
+stall_for $sensor 3
 wait $actor || { cat "$out/actor.log"; fail "short stall: the Actor failed"; }
 wait $sensor || { cat "$out/sensor.log"; fail "short stall: the Sensor failed (exit 3: it lost its Actor?)"; }
 same_as_baseline "$out" as || fail "short stall: the run differs from the uninterrupted one"
+[ "$(json "$out/a/summary.json" sensor_timeouts)" = 1 ] || fail "short stall: expected one sensor timeout (3 s > channel.timeout)"
 echo "short stall: identical to the uninterrupted run, both exited 0"
 
-# 2. A long stall.
-out=$WORK/long; mkdir -p "$out"
-timeout 120 "$BIN/mapcomm-sensor" $(args long as --peer-timeout 10) --log-level debug --out "$out/s" > "$out/sensor.log" 2>&1 &
-sensor=$!
-timeout 120 "$BIN/mapcomm-actor" $(args long as --peer-timeout 1) --view "$(free_port)" --view-step-ms 100 --out "$out/a" > "$out/actor.log" 2>&1 &
-actor=$!
-wait_answered "$out/sensor.log" 8
-pkill -STOP -P $sensor; sleep 2.5; pkill -CONT -P $sensor
-wait $actor || { cat "$out/actor.log"; fail "long stall: the Actor failed"; }
-wait $sensor || { cat "$out/sensor.log"; fail "long stall: the Sensor failed"; }
-informed_after_gap "$out/a" || { cat "$out/actor.log"; fail "long stall: the Actor did not take its Sensor back"; }
-grep -q "the Sensor is back" "$out/actor.log" || fail "long stall: no log line for the Sensor's return"
+# 2. A long stall, in AS and in ASW (where the Sensor's last abstraction named a later exchange
+#    that the Actor, which never got it, does not keep).
+for f in as asw; do
+  out=$WORK/long-$f; mkdir -p "$out"
+  MAPCOMM_TEST_STALL=sent:$(answered_step $f 3) timeout 120 "$BIN/mapcomm-sensor" $(args long-$f $f --peer-timeout 10) \
+    --out "$out/s" > "$out/sensor.log" 2>&1 &
+  sensor=$!
+  timeout 120 "$BIN/mapcomm-actor" $(args long-$f $f --peer-timeout 1) --view "$(free_port)" --view-step-ms 100 --out "$out/a" \
+    > "$out/actor.log" 2>&1 &
+  actor=$!
+  stall_for $sensor 2.5
+  wait $actor || { cat "$out/actor.log"; fail "long stall $f: the Actor failed"; }
+  wait $sensor || { cat "$out/sensor.log"; fail "long stall $f: the Sensor failed"; }
+  informed_after_gap "$out/a" || { cat "$out/actor.log"; fail "long stall $f: the Actor did not take its Sensor back"; }
+  grep -q "the Sensor is back" "$out/actor.log" || fail "long stall $f: no log line for the Sensor's return"
+  [ "$(json "$out/a/summary.json" sensor_timeouts)" = 1 ] || fail "long stall $f: expected one sensor timeout"
+done
 
 # 3. A restart after the Actor gave up.
 out=$WORK/restart; mkdir -p "$out"

@@ -138,4 +138,8 @@ bool PartnerWatch::poll(const Wait& matchWait) {
   return true;
 }
 
+bool PartnerWatch::partnerGone() const {
+  return bound_ && !session_.waitForMatch(*bound_, Wait{std::chrono::steady_clock::now(), {}});
+}
+
 }  // namespace mapcomm::transport

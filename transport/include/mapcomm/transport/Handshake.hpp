@@ -59,6 +59,11 @@ class PartnerWatch {
   /// time: the next poll tries again).
   bool poll(const Wait& matchWait);
 
+  /// True if the partner we are bound to has left: our writers no longer match its readers (it
+  /// deleted its participant on exit, or its lease expired). A killed or stalled partner stays
+  /// matched until its lease expires (config/dds/loopback.xml: 30 s).
+  bool partnerGone() const;
+
   std::uint32_t partnerStep() const { return partnerStep_; }  // Hello.step of the partner's last hello
   int malformedHellos() const { return malformed_; }
 

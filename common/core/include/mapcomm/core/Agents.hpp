@@ -128,7 +128,9 @@ class SensorAgent {
   std::optional<Rejection> decodePlan(const PlanFrame& frame, PlanPacket& out) const;
   /// Step 2 of the loop for plan.step: applies the acknowledged abstraction to the mirror, senses,
   /// selects and encodes. Preconditions: decodePlan accepted `plan`, plan.step < horizon(), and
-  /// plan.step == nextExchange() (respond is called once per exchange).
+  /// plan.step == nextExchange() (respond is called once per exchange), or plan.step is after the
+  /// last step answered (an Actor that went on without this Sensor: the steps between are sensed,
+  /// the unacknowledged abstraction dropped).
   AbstractionPacket respond(const PlanPacket& plan);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
