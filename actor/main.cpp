@@ -376,7 +376,7 @@ int run(const app::RunOptions& options) {
   const bool interrupted = app::stopRequested() && !actor.done();
   output.summary = summarise(output.steps, toString(options.framework), options.seed, actor.reachedGoal(), actor.accumulatedCost());
   counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
-  output.summary.rejectedSamples = counters.rejectedSamples;
+  output.summary.rejectedSamples = counters.rejectedSamples + (watch ? watch->malformedHellos() : 0);
   output.summary.duplicateSamples = counters.duplicateSamples;
   output.summary.planResends = counters.planResends;
   output.summary.sensorTimeouts = counters.sensorTimeouts;

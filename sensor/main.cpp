@@ -283,6 +283,7 @@ int run(const app::RunOptions& options) {
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     app::logDebug("answered step " + std::to_string(packet.step) + " theta " + std::to_string(sensor.lastTheta()));
   }
+  counters.rejected += watch.malformedHellos();
   writeOutput(lostActor && !actorFinished, session.foreignSamples());
   app::logInfo("journal: " + app::journalCost(journal.writer));
   if (app::stopRequested()) {
