@@ -9,6 +9,10 @@
 
 namespace mapcomm::app {
 
+/// --peer-timeout's range, seconds (mapcomm-run checks the same before it starts anything).
+inline constexpr double kMinPeerTimeoutSeconds = 1.0;
+inline constexpr double kMaxPeerTimeoutSeconds = 3600.0;
+
 struct RunOptions {
   std::string scenarioFile;
   Framework framework = Framework::AbstractionSelection;
@@ -21,12 +25,16 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key=value
   std::string logLevel = "info";
   double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
-  double peerTimeoutSeconds = 30.0;       // Sensor: how long to wait for the Actor's next plan
+  double peerTimeoutSeconds = 30.0;       // how long the surviving side waits for its peer (1..3600 s)
+  bool resume = false;                    // --resume: continue the run journaled in outDir
   std::string session;                    // --session NAME: pair only with a peer of that name
   int waitForReaders = 1;                 // readers each data writer waits for before the run
   int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none
   int viewStepMs = 0;                     // Actor: --view-step-ms, slowest pace for a watcher; 0: full speed
 };
+
+/// Throws std::invalid_argument naming --peer-timeout unless `seconds` is in its range.
+void checkPeerTimeout(double seconds);
 
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
 /// message naming the flag on bad input. `program` is "mapcomm-actor" or "mapcomm-sensor".

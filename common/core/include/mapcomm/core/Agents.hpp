@@ -71,6 +71,10 @@ class ActorAgent {
   /// Whether this step is an exchange with the Sensor: every step but in ASW, where the last
   /// abstraction named the next exchange's step. Between exchanges nobody sends or waits.
   bool exchangeDue() const { return framework_ != Framework::WireAware || static_cast<std::uint32_t>(step_) == nextExchange_; }
+  /// Makes the coming step an exchange (ASW: whatever the last abstraction named), for an Actor
+  /// that lost its Sensor and offers it an exchange at every step until it answers again
+  /// (docs/protocol.md, "Restart"). Call before beginStep. AS and FI exchange every step anyway.
+  void exchangeNow() { nextExchange_ = static_cast<std::uint32_t>(step_); }
   /// The plan's body on the wire, coded against the plan the acknowledged abstraction answered.
   /// Precondition: `plan` came from beginStep() or finishedPacket() of this agent.
   PlanFrame encodePlan(const PlanPacket& plan) const;
@@ -124,7 +128,9 @@ class SensorAgent {
   std::optional<Rejection> decodePlan(const PlanFrame& frame, PlanPacket& out) const;
   /// Step 2 of the loop for plan.step: applies the acknowledged abstraction to the mirror, senses,
   /// selects and encodes. Preconditions: decodePlan accepted `plan`, plan.step < horizon(), and
-  /// plan.step == nextExchange() (respond is called once per exchange).
+  /// plan.step == nextExchange() (respond is called once per exchange), or plan.step is after the
+  /// last step answered (an Actor that went on without this Sensor: the steps between are sensed,
+  /// the unacknowledged abstraction dropped).
   AbstractionPacket respond(const PlanPacket& plan);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
