@@ -92,6 +92,7 @@ class SensorLink {
 };
 
 int run(const app::RunOptions& options) {
+  io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
@@ -132,7 +133,7 @@ int run(const app::RunOptions& options) {
       link = std::make_unique<SensorLink>(*session, scenario.channel, counters);
     } else if (hello.outcome == transport::HandshakeOutcome::NoPeer) {
       ++counters.sensorTimeouts;
-      app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
+      app::logWarn("no Sensor answered within " + formatNumber(options.handshakeTimeoutSeconds) +
                    " s: continuing uninformed");
     }
   }
@@ -154,11 +155,11 @@ int run(const app::RunOptions& options) {
         ++counters.sensorTimeouts;
         sensorAlive = false;
         app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within " +
-                     std::to_string(scenario.channel.timeoutSeconds) + " s: the Sensor is silent, continuing uninformed");
+                     formatNumber(scenario.channel.timeoutSeconds) + " s: the Sensor is silent, continuing uninformed");
       }
     }
     StepRecord record = actor.endStep();
-    record.serializedBytes = serialized;
+    record.cdrBytes = serialized;
     output.steps.push_back(record);
     if (view) view->publish(actor, plan, record);
     if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
@@ -182,7 +183,7 @@ int run(const app::RunOptions& options) {
   const RunSummary& s = output.summary;
   std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
             << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
-            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", payload bytes " << s.payloadBytesTotal
+            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", cdr bytes " << s.cdrBytesTotal
             << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
             << s.sensorTimeouts << "; results in " << options.outDir << std::endl;
   if (interrupted) return 130;

@@ -2,6 +2,7 @@
 # setting and the choice of the Actor's decoder.
 add_library(mapcomm_app
   src/Allocator.cpp
+  src/CommandLine.cpp
   src/DecoderChoice.cpp
   src/Log.cpp
   src/RunOptions.cpp

@@ -22,6 +22,7 @@ target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 
 # Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
 add_library(mapcomm_io
+  io/src/Files.cpp
   io/src/MapImage.cpp
   io/src/Results.cpp
   io/src/RunPicture.cpp

@@ -6,10 +6,7 @@
 // Exit codes: 0 done, 2 bad input or refused peer, 3 lost the Actor (no plan within
 //             --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written).
 #include <chrono>
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/Log.hpp"
@@ -32,49 +29,16 @@ using transport::Wait;
 
 milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
 
-struct SensorStep {
-  std::uint32_t step;
-  Cell position;
-  int theta;
-  std::size_t payloadBytes;
-  std::size_t serializedBytes;
-  double encoderMs;
-  std::vector<double> costs;
-};
-
 struct SensorCounters {
   int rejected = 0;
   int duplicates = 0;
   int resends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
 };
 
-void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>& steps, const SensorCounters& counters,
-                       int foreign, bool lostActor, const std::string& framework, std::uint32_t seed) {
-  std::filesystem::create_directories(folder);
-  std::ostringstream csv;
-  csv << std::setprecision(10) << "step,sensor_row,sensor_col,theta,payload_bytes,serialized_bytes,encoder_ms,costs\n";
-  std::vector<double> encoder;
-  for (const SensorStep& s : steps) {
-    csv << s.step << ',' << s.position.row << ',' << s.position.col << ',' << s.theta << ',' << s.payloadBytes << ','
-        << s.serializedBytes << ',' << s.encoderMs << ',';
-    for (std::size_t i = 0; i < s.costs.size(); ++i) csv << (i ? ";" : "") << s.costs[i];
-    csv << '\n';
-    encoder.push_back(s.encoderMs);
-  }
-  io::writeFileAtomically((std::filesystem::path(folder) / "sensor_steps.csv").string(), csv.str());
-  const Percentiles p = percentiles(encoder);
-  std::ostringstream json;
-  json << std::setprecision(10) << "{\n  \"framework\": \"" << framework << "\",\n  \"seed\": " << seed
-       << ",\n  \"messages_sent\": " << steps.size() << ",\n  \"rejected_samples\": " << counters.rejected
-       << ",\n  \"duplicate_samples\": " << counters.duplicates << ",\n  \"abstraction_resends\": " << counters.resends
-       << ",\n  \"foreign_samples\": " << foreign << ",\n  \"lost_actor\": " << (lostActor ? "true" : "false")
-       << ",\n  \"encoder_ms\": {\"p50\": " << p.p50 << ", \"p99\": " << p.p99 << "}\n}\n";
-  io::writeFileAtomically((std::filesystem::path(folder) / "sensor_summary.json").string(), json.str());
-}
-
 int run(const app::RunOptions& options) {
   if (options.framework == Framework::Uninformed)
     throw std::invalid_argument("--framework u runs no Sensor (start only mapcomm-actor)");
+  io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
@@ -83,13 +47,14 @@ int run(const app::RunOptions& options) {
   const transport::HelloInfo mine =
       transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
   SensorCounters counters;
-  std::vector<SensorStep> steps;
+  std::vector<io::SensorStepRecord> steps;
   const milliseconds handshakeTimeout = toMilliseconds(options.handshakeTimeoutSeconds);
   const transport::HandshakeResult hello =
       transport::handshake(session, mine, Wait::atMost(handshakeTimeout, app::stopRequested));
   counters.rejected += hello.malformedHellos;
   auto writeOutput = [&](bool lostActor) {
-    writeSensorOutput(options.outDir, steps, counters, session.foreignSamples(), lostActor, mine.framework, options.seed);
+    io::writeSensorOutput(options.outDir, {mine.framework, options.seed, steps, counters.rejected, counters.duplicates,
+                                           counters.resends, session.foreignSamples(), lostActor});
   };
   switch (hello.outcome) {
     case transport::HandshakeOutcome::Accepted:
@@ -103,7 +68,7 @@ int run(const app::RunOptions& options) {
       return 130;
     case transport::HandshakeOutcome::NoPeer:
       writeOutput(true);
-      app::logError("no Actor answered within " + std::to_string(options.handshakeTimeoutSeconds) + " s");
+      app::logError("no Actor answered within " + formatNumber(options.handshakeTimeoutSeconds) + " s");
       return 3;
   }
   app::logInfo("Actor found (session " + std::to_string(hello.session) + "); flying " + std::to_string(sensor.horizon()) +
@@ -182,7 +147,7 @@ int run(const app::RunOptions& options) {
     backstop = 2 * resend;
     sendAbstraction(packet);
     answered = packet;
-    steps.push_back(SensorStep{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
+    steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
   }
   writeOutput(lostActor && !actorFinished);
@@ -192,7 +157,7 @@ int run(const app::RunOptions& options) {
   }
   if (lostActor && !actorFinished) {
     app::logError("lost the Actor: no plan for step " + std::to_string(sensor.nextExchange()) + " within " +
-                  std::to_string(options.peerTimeoutSeconds) + " s");
+                  formatNumber(options.peerTimeoutSeconds) + " s");
     return 3;
   }
   std::cout << "mapcomm-sensor: done, framework " << mine.framework << ", seed " << options.seed << ": " << steps.size()

@@ -3,14 +3,14 @@ include(GNUInstallDirs)
 find_library(TINYXML2_LIBRARY NAMES tinyxml2 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
-# The DDS-Security files' checks (OpenSSL and tinyxml2, no DDS header): also for mapcomm-run,
-# which checks both roles' files before it starts either program.
-add_library(mapcomm_security src/SecurityFiles.cpp)
-target_include_directories(mapcomm_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mapcomm_security PRIVATE OpenSSL::Crypto ${TINYXML2_LIBRARY})
+# The checks of the DDS configuration (domain, profile, peers) and of the DDS-Security files
+# (OpenSSL and tinyxml2, no DDS header): also for mapcomm-run, which checks what it forwards
+# before it starts either program.
+add_library(mapcomm_transport_config src/DdsConfig.cpp src/SecurityFiles.cpp)
+target_include_directories(mapcomm_transport_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mapcomm_transport_config PRIVATE OpenSSL::Crypto ${TINYXML2_LIBRARY})
 
 add_library(mapcomm_transport
-  src/DdsConfig.cpp
   src/DdsSession.cpp
   src/Handshake.cpp
   src/Hello.cpp
@@ -21,7 +21,7 @@ add_library(mapcomm_transport
   src/WireCodec.cpp
 )
 target_include_directories(mapcomm_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core mapcomm_security fastrtps PRIVATE ${TINYXML2_LIBRARY})
+target_link_libraries(mapcomm_transport PUBLIC mapcomm_idl mapcomm_core mapcomm_transport_config fastrtps PRIVATE ${TINYXML2_LIBRARY})
 
 # Test-only raw access to a session's writers (fault injection); never linked into the programs.
 add_library(mapcomm_transport_testing STATIC testing/DdsSessionTestAccess.cpp)
@@ -31,7 +31,7 @@ target_link_libraries(mapcomm_transport_testing PUBLIC mapcomm_transport)
 # The default DDS profile: the source tree's copy (so build-tree programs need no installation),
 # else the installed copy (see install() below).
 get_filename_component(MAPCOMM_DDS_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../config/dds ABSOLUTE)
-target_compile_definitions(mapcomm_transport PRIVATE
+target_compile_definitions(mapcomm_transport_config PRIVATE
   MAPCOMM_DEFAULT_PROFILE="${MAPCOMM_DDS_CONFIG_DIR}/loopback.xml"
   MAPCOMM_INSTALLED_PROFILE="${CMAKE_INSTALL_FULL_DATADIR}/mapcomm/dds/loopback.xml"
 )

@@ -1,5 +1,7 @@
 #include "mapcomm/app/Log.hpp"
 
+#include "mapcomm/io/Files.hpp"
+
 #include <iostream>
 #include <mutex>
 #include <stdexcept>
@@ -28,6 +30,7 @@ LogLevel parseLogLevel(const std::string& text) {
 void setLog(const std::string& program, LogLevel level) {
   gProgram = program;
   gLevel = level;
+  io::setWarningHandler(logWarn);
 }
 void logError(const std::string& message) { emit(LogLevel::Error, "error: ", message); }
 void logWarn(const std::string& message) { emit(LogLevel::Warn, "warning: ", message); }

@@ -1,10 +1,9 @@
 #include "mapcomm/app/RunOptions.hpp"
 
 #include <CLI/CLI.hpp>
-#include <cstdlib>
-#include <iostream>
-#include <limits>
 #include <stdexcept>
+
+#include "mapcomm/app/CommandLine.hpp"
 
 namespace mapcomm::app {
 
@@ -12,7 +11,7 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   RunOptions options;
   CLI::App cli{program + ": one robot of the mapcomm pair (Actor: rover; Sensor: drone), over DDS"};
   std::string framework = "as";
-  long long seed = 1;
+  std::string seed = "1";
   std::string domain, profile, peers, security;
   cli.add_option("--scenario", options.scenarioFile, "scenario YAML file")->required();
   cli.add_option("--framework", framework, "u (no Sensor), as (abstraction selection), fi (full information)");
@@ -36,17 +35,9 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
     cli.add_option("--view", options.viewPort, "serve the live view on http://127.0.0.1:PORT/ (1..65535)");
     cli.add_option("--view-step-ms", options.viewStepMs, "with --view: each step lasts at least this many ms, to watch (0..10000)");
   }
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    std::exit(cli.exit(e));
-  } catch (const CLI::ParseError& e) {
-    throw std::invalid_argument(e.what() + std::string(" (see --help)"));
-  }
+  parseCommandLine(cli, argc, argv);
   options.framework = parseFramework(framework);
-  if (seed < 0 || seed > static_cast<long long>(std::numeric_limits<std::uint32_t>::max()))
-    throw std::invalid_argument("--seed must be in 0..4294967295, got " + std::to_string(seed));
-  options.seed = static_cast<std::uint32_t>(seed);
+  options.seed = parseSeed(seed);
   if (!domain.empty()) options.domain = domain;
   if (!profile.empty()) options.profile = profile;
   if (!peers.empty()) options.peers = peers;

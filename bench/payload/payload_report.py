@@ -304,17 +304,17 @@ class Run:
             srow = self.sensor_steps.get(step)
             arow = self.steps.get(step)
             for s in lst:
-                if srow and s["cdr"] != int(srow["serialized_bytes"]):
+                if srow and s["cdr"] != int(srow["cdr_bytes"]):
                     mism_sensor.append(step)
-                if srow and s["info"]["packed_bytes"] != int(srow["payload_bytes"]):
+                if srow and s["info"]["packed_bytes"] != int(srow["packed_bytes"]):
                     mism_packed.append(step)
-                if arow and int(arow["theta"]) != -1 and s["cdr"] != int(arow["payload_bytes"]):
+                if arow and int(arow["theta"]) != -1 and s["cdr"] != int(arow["cdr_bytes"]):
                     mism_actor.append(step)
-        self.check("wire CDR size = sensor_steps.csv serialized_bytes, every sample", not mism_sensor,
+        self.check("wire CDR size = sensor_steps.csv cdr_bytes, every sample", not mism_sensor,
                    f"steps {sorted(set(mism_sensor))[:5]}")
-        self.check("wire CDR size = steps.csv payload_bytes, every received sample", not mism_actor,
+        self.check("wire CDR size = steps.csv cdr_bytes, every received sample", not mism_actor,
                    f"steps {sorted(set(mism_actor))[:5]}")
-        self.check("wire packed payload = sensor_steps.csv payload_bytes", not mism_packed,
+        self.check("wire packed payload = sensor_steps.csv packed_bytes", not mism_packed,
                    f"steps {sorted(set(mism_packed))[:5]}")
         pads = [s["wire_payload"] - s["cdr"] for s in ok]
         self.check("CDR padding on the wire is 0..3 bytes (4-byte submessage alignment)",
@@ -331,7 +331,7 @@ class Run:
             key = (traffic, kind, template)
             if key not in groups:
                 groups[key] = {"datagrams": 0, "samples": 0, "steps": set(), "paper_bits": 0,
-                               "program_serialized_bytes": 0, "sensor_serialized_bytes": 0, "loop_bytes": 0,
+                               "program_cdr_bytes": 0, "sensor_cdr_bytes": 0, "loop_bytes": 0,
                                "bye_bytes": 0, "parts": OrderedDict((p, 0) for p in PARTS)}
             return groups[key]
 
@@ -370,10 +370,10 @@ class Run:
             a = self.steps.get(step)
             if a and int(a["theta"]) != -1:
                 g["paper_bits"] += int(a["bits"])
-                g["program_serialized_bytes"] += int(a["payload_bytes"])
+                g["program_cdr_bytes"] += int(a["cdr_bytes"])
             srow = self.sensor_steps.get(step)
             if srow:
-                g["sensor_serialized_bytes"] += int(srow["serialized_bytes"])
+                g["sensor_cdr_bytes"] += int(srow["cdr_bytes"])
         for s in self.samples:
             if s["class"] in ("plan", "hello") and s["cdr"] is not None:
                 rec = by_number[s["datagram"]]
@@ -385,13 +385,13 @@ class Run:
             out.append(self.make_row(traffic, kind, template, g, aggregate=0))
         # aggregates: abstraction data over all templates, each class, discovery, total
         def agg(name_traffic, name_kind, pred):
-            g = {"datagrams": 0, "samples": 0, "steps": set(), "paper_bits": 0, "program_serialized_bytes": 0,
-                 "sensor_serialized_bytes": 0, "loop_bytes": 0, "bye_bytes": 0,
+            g = {"datagrams": 0, "samples": 0, "steps": set(), "paper_bits": 0, "program_cdr_bytes": 0,
+                 "sensor_cdr_bytes": 0, "loop_bytes": 0, "bye_bytes": 0,
                  "parts": OrderedDict((p, 0) for p in PARTS)}
             for (traffic, kind, template), x in groups.items():
                 if pred(traffic, kind, template):
-                    for key in ("datagrams", "samples", "paper_bits", "program_serialized_bytes",
-                                "sensor_serialized_bytes", "loop_bytes", "bye_bytes"):
+                    for key in ("datagrams", "samples", "paper_bits", "program_cdr_bytes",
+                                "sensor_cdr_bytes", "loop_bytes", "bye_bytes"):
                         g[key] += x[key]
                     g["steps"] |= x["steps"]
                     for p in PARTS:
@@ -411,9 +411,9 @@ class Run:
             ("template", template), ("aggregate", aggregate), ("datagrams", g["datagrams"]),
             ("samples", g["samples"]), ("unique_samples", len(g["steps"]) if traffic == "abstraction" else ""),
             ("paper_bits", g["paper_bits"] if traffic == "abstraction" else ""),
-            ("program_serialized_bytes", g["program_serialized_bytes"] if traffic == "abstraction" else ""),
-            ("sensor_serialized_bytes", g["sensor_serialized_bytes"] if traffic == "abstraction" else ""),
-            ("bye_serialized_bytes", g["bye_bytes"] if traffic == "abstraction" else ""),
+            ("program_cdr_bytes", g["program_cdr_bytes"] if traffic == "abstraction" else ""),
+            ("sensor_cdr_bytes", g["sensor_cdr_bytes"] if traffic == "abstraction" else ""),
+            ("bye_cdr_bytes", g["bye_bytes"] if traffic == "abstraction" else ""),
             ("wire_bytes", wire)])
         for p in PARTS:
             row[p] = g["parts"][p]
@@ -444,7 +444,7 @@ class Run:
             wire = [s for s in self.wire_steps.get(step, [])]
             wire_bytes = sum(s["datagram_bytes"] for s in wire if s["first_in_datagram"])
             out.append({"step": step, "theta": a["theta"] if a else "", "bits": int(a["bits"]) if a else "",
-                        "payload_bytes": int(a["payload_bytes"]) if a else "",
+                        "cdr_bytes": int(a["cdr_bytes"]) if a else "",
                         "wire_cdr_bytes": wire[0]["cdr"] if wire else "", "datagrams": len(wire),
                         "wire_bytes": wire_bytes})
         return out
@@ -464,7 +464,7 @@ class Run:
             ("loop_seconds", max(self.loop[1] - self.loop[0], 0.0)),
             ("actor_steps", steps), ("informed", len(informed)), ("sensor_sent", len(self.sensor_steps)),
             ("bits", sum(int(x["bits"]) for x in informed) / 8.0),
-            ("cdr", sum(int(x["payload_bytes"]) for x in informed)),
+            ("cdr", sum(int(x["cdr_bytes"]) for x in informed)),
             ("abst_data", g("abstraction", "data")), ("abst_data_datagrams", g("abstraction", "data", key="datagrams")),
             ("abst_all", g("abstraction")), ("plan", g("plan")), ("hello", g("hello")), ("discovery", g("discovery")),
             ("discovery_hello", g("discovery") + g("hello")), ("loop", g("total", key="loop_wire_bytes")),
@@ -493,7 +493,7 @@ class Run:
     def write_steps(self, series):
         path = os.path.join(self.dir, "steps_wire.csv")
         with open(path, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=["step", "theta", "bits", "payload_bytes", "wire_cdr_bytes", "datagrams",
+            w = csv.DictWriter(f, fieldnames=["step", "theta", "bits", "cdr_bytes", "wire_cdr_bytes", "datagrams",
                                               "wire_bytes"])
             w.writeheader()
             for r in series:
@@ -540,9 +540,9 @@ def main():
         # (the Actor's steps.csv has the sizes of the samples it applied: after a Sensor timeout, fewer)
         run.check("abstraction rows: serialized_payload - byes = sensor_steps.csv sizes"
                   + ("" if run.summary.get("sensor_timeouts") else " = steps.csv sizes"),
-                  all(r["serialized_payload"] - r["bye_serialized_bytes"] == r["sensor_serialized_bytes"] and (
+                  all(r["serialized_payload"] - r["bye_cdr_bytes"] == r["sensor_cdr_bytes"] and (
                       run.summary.get("sensor_timeouts") or
-                      r["serialized_payload"] - r["bye_serialized_bytes"] == r["program_serialized_bytes"])
+                      r["serialized_payload"] - r["bye_cdr_bytes"] == r["program_cdr_bytes"])
                       for r in ad), "")
         run.write_datagrams()
         series = run.step_series()

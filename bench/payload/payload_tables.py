@@ -40,7 +40,7 @@ def find(rows, **kw):
 
 # The levels of the AS/FI and before/after comparisons: keys of a run's figures (payload_report.Run.figures).
 LEVELS = [("bits", "paper bits n / 8 (steps.csv bits)"),
-          ("cdr", "serialized CDR payload (steps.csv payload_bytes)"),
+          ("cdr", "serialized CDR payload (steps.csv cdr_bytes)"),
           ("abst_data", "abstraction DATA datagrams on the wire (IP+UDP+RTPS)"),
           ("abst_all", "abstraction topic on the wire, with its HEARTBEAT/ACKNACK/GAP datagrams"),
           ("plan", "plan topic on the wire, with its control datagrams"),
@@ -125,7 +125,7 @@ def breakdown_table(runs_rows):
             tot_msgs = allrow["datagrams"] if allrow else n
             per_ctl = ctl_bytes / tot_msgs if tot_msgs else 0.0
             out.append([run.label, run.framework.upper(), r["template"] if r["aggregate"] == 0 else "**all**", n,
-                        fmt(r["paper_bits"] / n), fmt(r["program_serialized_bytes"] / n)] +
+                        fmt(r["paper_bits"] / n), fmt(r["program_cdr_bytes"] / n)] +
                        [fmt(r[p] / n) for p in main] + [fmt(other / n), fmt(r["wire_bytes"] / n),
                                                         fmt(per_ctl), fmt(r["wire_bytes"] / n + per_ctl)])
     return md_table(header, out)

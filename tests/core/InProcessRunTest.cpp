@@ -59,14 +59,14 @@ TEST_F(InProcessRunTest, BitsFollowTheTemplatesAndAsSendsFarLessThanFi) {
     if (!step.informed) continue;
     EXPECT_EQ(step.theta, loaded_->codebook.fullResolutionIndex());
     EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value);  // no index bits in FI
-    EXPECT_EQ(step.payloadBytes, bytesForBits(step.bits));
+    EXPECT_EQ(step.packedBytes, bytesForBits(step.bits));
     fiBits += step.bits;
   }
   EXPECT_EQ(fi.summary.bitsTotal, fiBits);
   for (const StepRecord& step : as.steps) {
     if (!step.informed) continue;
     EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value + s.bits.index);
-    EXPECT_EQ(step.payloadBytes, bytesForBits(step.bits));
+    EXPECT_EQ(step.packedBytes, bytesForBits(step.bits));
   }
   EXPECT_LT(as.summary.bitsTotal, fi.summary.bitsTotal / 4);
 }

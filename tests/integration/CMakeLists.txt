@@ -11,6 +11,8 @@ target_link_libraries(mapcomm-write-tiny-scenario PRIVATE mapcomm_io)
 set_target_properties(mapcomm-write-tiny-scenario PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 
 set(MAPCOMM_SYSTEM_TESTS
+  bad_arguments
+  run_reports_outcomes
   two_process_equals_in_process
   payload_sizes
   scenario_mismatch_refused

@@ -8,7 +8,7 @@ timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed 5 --out "$WORK/
   { cat "$WORK/run.log" "$WORK/dds/actor.log" "$WORK/dds/sensor.log"; fail "secured mapcomm-run"; }
 "$BIN/mapcomm-simulate" "$SCENARIO" --framework as --seed 5 --out "$WORK/sim" > /dev/null
 diff <(cut -d, -f1-12 "$WORK/dds/steps.csv") <(cut -d, -f1-12 "$WORK/sim/steps.csv") || fail "steps differ"
-for key in accumulated_cost bits_total payload_bytes_total messages reached_goal; do
+for key in accumulated_cost bits_total cdr_bytes_total messages reached_goal; do
   a=$(json "$WORK/dds/summary.json" $key); b=$(json "$WORK/sim/summary.json" $key)
   [ "$a" = "$b" ] || fail "$key differs: secured $a, in-process $b"
 done

@@ -4,9 +4,9 @@ source "$(dirname "$0")/common.sh"
 for f in as fi asw; do
   timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework $f --seed 5 --out "$WORK/dds-$f" > "$WORK/run-$f.log" || { cat "$WORK/run-$f.log"; fail "mapcomm-run $f"; }
   "$BIN/mapcomm-simulate" "$SCENARIO" --framework $f --seed 5 --out "$WORK/sim-$f" > /dev/null
-  # step, positions, theta, k, bits, payload bytes, packed bytes
+  # step, positions, theta, k, bits, cdr_bytes, packed_bytes
   diff <(cut -d, -f1-12,17,18 "$WORK/dds-$f/steps.csv") <(cut -d, -f1-12,17,18 "$WORK/sim-$f/steps.csv") || fail "$f: steps differ"
-  for key in accumulated_cost bits_total payload_bytes_total messages exchanges reached_goal; do
+  for key in accumulated_cost bits_total cdr_bytes_total messages exchanges reached_goal; do
     a=$(json "$WORK/dds-$f/summary.json" $key); b=$(json "$WORK/sim-$f/summary.json" $key)
     [ "$a" = "$b" ] || fail "$f: $key differs: dds $a, in-process $b"
   done

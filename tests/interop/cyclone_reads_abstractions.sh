@@ -52,9 +52,8 @@ stop_reader
 
 # Each abstraction the Actor applied (steps.csv: a row with informed = 1 where that column
 # exists, else a row with k > 0) must be in the reader's output with the same step, and with
-# the payload length the Actor recorded: packed_bytes where that column exists, and in any case
-# payload_bytes (the CDR size) = 16 + the payload length, the fixed part of Abstraction's CDR in
-# every version of idl/mapcomm.idl. Without --wait-for-readers the Sensor may write before its
+# the payload length the Actor recorded: packed_bytes, and cdr_bytes (the CDR size) = 16 + the
+# payload length, the fixed part of Abstraction's CDR in every version of idl/mapcomm.idl. Without --wait-for-readers the Sensor may write before its
 # writer has matched this reader (a volatile writer does not resend to late readers): then the
 # first applied abstractions may be missing, but from the first one received on, none may be.
 python3 - "$WORK/run/steps.csv" "$WORK/cyclone.csv" "$MESSAGES" "${#WAIT_ARGS[@]}" <<'PY' || { sed -n '1,5p' "$WORK/cyclone.log" >&2; exit 1; }
@@ -87,11 +86,10 @@ for r in applied:
     if step not in received:
         problems.append(f"step {step}: not received")
         continue
-    cdr = int(r["payload_bytes"])
-    expected = {int(r["packed_bytes"])} if "packed_bytes" in r else set()
-    if cdr - 16 not in received[step] or (expected and not expected & received[step]):
-        problems.append(f"step {step}: received lengths {sorted(received[step])}, steps.csv payload_bytes {cdr}"
-                        + (f", packed_bytes {r['packed_bytes']}" if "packed_bytes" in r else ""))
+    cdr, packed = int(r["cdr_bytes"]), int(r["packed_bytes"])
+    if cdr - 16 not in received[step] or packed not in received[step]:
+        problems.append(f"step {step}: received lengths {sorted(received[step])}, steps.csv cdr_bytes {cdr}, "
+                        f"packed_bytes {packed}")
 if problems:
     print(f"FAIL: {len(problems)} of {len(applied)} applied abstractions not read correctly by Cyclone DDS"
           + ("" if waited else " (mapcomm-run has no --wait-for-readers: a late match loses the first samples)"),

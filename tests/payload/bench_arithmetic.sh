@@ -5,7 +5,7 @@
 #   - every row of payload.csv: wire_bytes = sum of its parts;
 #   - the non-aggregate rows of a run add up to the run's total row and to all its datagrams;
 #   - the abstraction rows' serialized_payload = the serialized size the programs report:
-#     steps.csv payload_bytes (Actor) and sensor_steps.csv serialized_bytes (Sensor), summed over
+#     steps.csv cdr_bytes (Actor) and sensor_steps.csv cdr_bytes (Sensor), summed over
 #     the abstraction samples found on the wire; and every sent abstraction was captured;
 #   - the Sensor's byes: at least one, 16 CDR bytes each;
 #   - figures.json (what the reports compare) against datagrams.csv: total, per topic, mean
@@ -71,12 +71,12 @@ for profile, fw in runs:
     adata = [g for g in grams if g["traffic"] == "abstraction" and g["kind"] == "data"]
     byes = [g for g in adata if not g["abstraction_steps"]]
     wire_payload = sum(int(g["serialized_payload"]) for g in adata if g["abstraction_steps"])
-    actor = sum(int(steps[s]["payload_bytes"]) for s in on_wire)
-    sent = sum(int(sensor[s]["serialized_bytes"]) for s in on_wire)
+    actor = sum(int(steps[s]["cdr_bytes"]) for s in on_wire)
+    sent = sum(int(sensor[s]["cdr_bytes"]) for s in on_wire)
     row = [r for r in mine if r["traffic"] == "abstraction" and r["kind"] == "data" and r["aggregate"] == "0"
            and r["template"] != "bye"]
     if not (wire_payload == actor == sent == sum(int(r["serialized_payload"]) for r in row)
-            == sum(int(r["program_serialized_bytes"]) for r in row)):
+            == sum(int(r["program_cdr_bytes"]) for r in row)):
         bad.append(f"{fw}: serialized payload on the wire {wire_payload}, steps.csv {actor}, sensor_steps.csv {sent}, "
                    f"payload.csv {sum(int(r['serialized_payload']) for r in row)}")
     if not byes or any(int(g["serialized_payload"]) != 16 for g in byes):
@@ -115,7 +115,7 @@ for profile, fw in runs:
     if summary["foreign_samples"] or ssum["foreign_samples"]:  # one pair alone in its domain
         bad.append(f"{fw}: foreign samples {summary['foreign_samples']} / {ssum['foreign_samples']}")
     for s in on_wire:
-        if int(steps[s]["payload_bytes"]) != int(sensor[s]["serialized_bytes"]):
+        if int(steps[s]["cdr_bytes"]) != int(sensor[s]["cdr_bytes"]):
             bad.append(f"{fw} step {s}: steps.csv and sensor_steps.csv disagree")
     print(f"{fw}: {len(grams)} datagrams, {captured} bytes; {len(on_wire)} abstractions, "
           f"{wire_payload} serialized bytes = steps.csv = sensor_steps.csv")

@@ -451,14 +451,15 @@ TEST_F(PrepareMapTool, NodataInTheWindowIsRefusedWithTheCount) {
 TEST_F(PrepareMapTool, UsageErrors) {
   std::mt19937 rng(48);
   const std::string dem = writeDem("dem.tif", randomElevations(rng, 40), 5, 8);
-  expectRefused({dem, "--out", path("map.png"), "--frobnicate"}, "unknown option '--frobnicate'");
+  expectRefused({dem, "--out", path("map.png"), "--frobnicate"}, "--frobnicate");
   expectRefused({dem}, "--out");
   expectRefused({"--out", path("map.png")}, "no DEM");
   expectRefused({dem, "--out", path("map.tif")}, ".png");
   expectRefused({dem, "--out", path("nowhere/map.png")}, "does not exist");
   const RunResult help = run({"--help"});
   EXPECT_EQ(help.exitCode, 0);
-  EXPECT_NE(help.output.find("usage: mapcomm-prepare-map DEM --out MAP.png"), std::string::npos);
+  EXPECT_NE(help.output.find("mapcomm-prepare-map DEM --out MAP.png"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--window"), std::string::npos) << help.output;
 }
 
 TEST_F(PrepareMapTool, StatsOfAMap) {

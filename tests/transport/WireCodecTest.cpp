@@ -29,6 +29,7 @@ TEST(WireCodecAbstraction, CdrSizeIs16PlusPayload) {
     AbstractionPacket packet;
     packet.payload.assign(n, 0xab);
     EXPECT_EQ(serializedSize(toWire(1, packet)), 16 + n) << n;
+    EXPECT_EQ(serializedSize(toWire(1, packet)), abstractionCdrBytes(n)) << n;
   }
 }
 

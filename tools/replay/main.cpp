@@ -10,6 +10,7 @@
 
 #include "AnimationWriter.hpp"
 #include "RunFolder.hpp"
+#include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
@@ -93,9 +94,9 @@ int main(int argc, char** argv) {
   cli.add_option("--every", settings.stepsPerFrame, "steps per frame, 1..10");
   cli.add_option("--fps", settings.framesPerSecond, "frames per second, 1..50");
   cli.add_option("--scenario", settings.scenarioOverride, "the scenario file, if it has moved since the run (default: run.json's)");
-  CLI11_PARSE(cli, argc, argv);
   app::setLog("mapcomm-replay", app::LogLevel::Info);
   try {
+    app::parseCommandLine(cli, argc, argv);
     if (settings.stepsPerFrame < 1 || settings.stepsPerFrame > kMaxStepsPerFrame)
       throw std::invalid_argument("--every must be in 1.." + std::to_string(kMaxStepsPerFrame) + ", got " + std::to_string(settings.stepsPerFrame));
     return replay(settings);

@@ -2,6 +2,11 @@
 // host, waits for both with a timeout, and leaves the results in the output folder:
 // summary.json, steps.csv, estimate.csv, final_map.png, sensor_steps.csv, sensor_summary.json,
 // actor.log and sensor.log.
+//
+// Exit codes (tools/run/Launch.hpp, the first that applies): 2 bad input (its own arguments, which
+// it checks by the programs' rules before it starts either, or a program's exit 2), 5 a program
+// was killed by a signal mapcomm-run did not send, 124 timed out (both stopped), 130 interrupted,
+// 3 the Sensor lost its Actor, 4 the Actor did not reach the goal, 1 any other failure, 0 done.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -18,11 +23,14 @@
 #include <random>
 #include <thread>
 
+#include "Launch.hpp"
 #include "ResultsMerge.hpp"
+#include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/Scenario.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsConfig.hpp"
 #include "mapcomm/transport/SecurityFiles.hpp"
@@ -56,7 +64,9 @@ struct Child {
   std::string name;
   pid_t pid = -1;
   int status = -1;
+  int signal = 0;        // the signal that killed it, if one did
   bool exited = false;
+  bool stopped = false;  // we sent it SIGTERM / SIGKILL
 };
 
 Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log) {
@@ -82,19 +92,12 @@ void reap(Child& c) {
   if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
     c.exited = true;
     c.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    c.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   }
 }
 
 void stop(Child& c, int signal) {
-  if (!c.exited && c.pid > 0) kill(c.pid, signal);
-}
-
-std::string lastLine(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
+  if (!c.exited && c.pid > 0 && kill(c.pid, signal) == 0) c.stopped = true;
 }
 
 }  // namespace
@@ -104,7 +107,7 @@ int main(int argc, char** argv) {
   std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session, security;
   int waitForReaders = 1;
   double handshakeTimeoutSeconds = 0;
-  long long seed = 1;
+  std::string seed = "1";
   double timeoutSeconds = 900;
   int viewPort = 0, viewStepMs = 0;
   std::vector<std::string> overrides;
@@ -130,17 +133,16 @@ int main(int argc, char** argv) {
                  "Actor plus N-1 monitors or recorders");
   cli.add_option("--view", viewPort, "the Actor serves the live view on http://127.0.0.1:PORT/ (1..65535)");
   cli.add_option("--view-step-ms", viewStepMs, "with --view: each step lasts at least this many ms, to watch");
-  CLI11_PARSE(cli, argc, argv);
   mapcomm::app::setLog("mapcomm-run", mapcomm::app::LogLevel::Info);
   try {
+    mapcomm::app::parseCommandLine(cli, argc, argv);
     const mapcomm::Framework f = mapcomm::parseFramework(framework);
-    if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive");
+    if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive, got " + mapcomm::formatNumber(timeoutSeconds));
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
     if (viewStepMs != 0 && !cli.count("--view")) throw std::invalid_argument("--view-step-ms needs --view PORT");
     if (cli.count("--view")) mapcomm::app::checkViewPortAvailable(viewPort);  // before anything starts
-    fs::create_directories(outDir);
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(claimFreeDomain());
-    std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", std::to_string(seed),
+    std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", seed,
                                     "--out", outDir, "--log-level", logLevel};
     if (!domain.empty()) common.insert(common.end(), {"--domain", domain});
     if (!profile.empty()) common.insert(common.end(), {"--profile", profile});
@@ -158,16 +160,18 @@ int main(int argc, char** argv) {
     }
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
+    std::vector<std::string> sensorArgs = common, actorArgs = common;
+    sensorArgs.insert(sensorArgs.end(), {"--wait-for-readers", std::to_string(waitForReaders)});
+    if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
+    if (f != mapcomm::Framework::Uninformed) mapcomm::tools::checkForwardedArguments("mapcomm-sensor", sensorArgs);
+    mapcomm::tools::checkForwardedArguments("mapcomm-actor", actorArgs);
+    mapcomm::io::checkOutputFolder(outDir);  // only now: a refused run leaves no folder behind
 
     mapcomm::app::installStopHandlers();
     std::vector<Child> children;
     if (f != mapcomm::Framework::Uninformed) {
-      std::vector<std::string> sensorArgs = common;
-      sensorArgs.insert(sensorArgs.end(), {"--wait-for-readers", std::to_string(waitForReaders)});
       children.push_back(spawn("sensor", binDir / "mapcomm-sensor", sensorArgs, fs::path(outDir) / "sensor.log"));
     }
-    std::vector<std::string> actorArgs = common;
-    if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
     children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
     if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
@@ -202,18 +206,21 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(milliseconds(20));
     }
     mapcomm::tools::mergeSensorTimings(outDir);
-    int rc = 0;
+    std::vector<mapcomm::tools::ChildOutcome> outcomes;
     for (const Child& c : children) {
-      std::cout << "  " << c.name << " (exit " << c.status << "): " << lastLine(fs::path(outDir) / (c.name + ".log")) << "\n";
-      if (c.status != 0 && rc == 0) rc = c.status;
+      outcomes.push_back({c.name, c.status, c.signal, c.stopped});
+      std::cout << "  " << c.name << " (" << mapcomm::tools::describeEnd(outcomes.back()) << "): "
+                << mapcomm::tools::outcomeLine((fs::path(outDir) / (c.name + ".log")).string(), "mapcomm-" + c.name) << "\n";
     }
     if (timedOut) {
-      mapcomm::app::logError("timed out after " + std::to_string(timeoutSeconds) + " s; both programs stopped");
+      mapcomm::app::logError("timed out after " + mapcomm::formatNumber(timeoutSeconds) + " s; both programs stopped");
       return 124;
     }
-    std::cout << "mapcomm-run: results in " << fs::absolute(outDir).string() << " (summary.json, steps.csv, final_map.png)"
-              << std::endl;
-    return rc;
+    const std::vector<std::string> files = mapcomm::tools::existingResultFiles(outDir);
+    std::cout << "mapcomm-run: " << (files.empty() ? "no results in " : "results in ") << fs::absolute(outDir).string();
+    for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : " (") << files[i] << (i + 1 == files.size() ? ")" : "");
+    std::cout << std::endl;
+    return mapcomm::tools::runExitCode(outcomes);
   } catch (const std::exception& e) {
     mapcomm::app::logError(e.what());
     return 2;

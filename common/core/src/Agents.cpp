@@ -134,7 +134,7 @@ std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& p
   current_.theta = decoded.theta;
   current_.k = static_cast<int>(decoded.rows.size());
   current_.bits = decoded.bits;
-  current_.payloadBytes = packet.payload.size();
+  current_.packedBytes = packet.payload.size();
   current_.interval = decoded.interval;
   nextExchange_ = packet.step + static_cast<std::uint32_t>(decoded.interval);
   lastApplied_ = packet.step;

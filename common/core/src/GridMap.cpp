@@ -1,11 +1,18 @@
 #include "mapcomm/core/GridMap.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace mapcomm {
 
 std::string toString(const Cell& cell) {
   return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
+}
+
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 std::vector<int> windowCells(const GridShape& grid, const WindowShape& window, const Cell& centre) {

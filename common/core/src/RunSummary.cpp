@@ -29,8 +29,8 @@ RunSummary summarise(const std::vector<StepRecord>& steps, const std::string& fr
   std::vector<double> decoder, encoder, planner;
   for (const StepRecord& s : steps) {
     summary.bitsTotal += s.bits;
-    summary.packedBytesTotal += static_cast<long long>(s.payloadBytes);
-    summary.payloadBytesTotal += static_cast<long long>(s.serializedBytes);
+    summary.packedBytesTotal += static_cast<long long>(s.packedBytes);
+    summary.cdrBytesTotal += static_cast<long long>(s.cdrBytes);
     if (s.informed) {
       ++summary.messages;
       encoder.push_back(s.encoderMs);

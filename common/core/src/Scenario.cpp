@@ -34,7 +34,7 @@ void requireWindow(const Scenario& s, const GridShape& grid, const WindowShape& 
 }
 
 void requirePositive(const Scenario& s, double value, const std::string& key) {
-  if (!(value > 0.0)) reject(s, key, "must be positive, got " + std::to_string(value));
+  if (!(value > 0.0)) reject(s, key, "must be positive, got " + formatNumber(value));
 }
 
 }  // namespace
@@ -103,7 +103,7 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   requirePositive(s, s.channel.timeoutSeconds, "channel.timeout");
   requirePositive(s, s.channel.resendSeconds, "channel.resend");
   if (s.channel.resendSeconds > s.channel.timeoutSeconds)
-    reject(s, "channel.resend", "must not exceed channel.timeout (" + std::to_string(s.channel.timeoutSeconds) + " s)");
+    reject(s, "channel.resend", "must not exceed channel.timeout (" + formatNumber(s.channel.timeoutSeconds) + " s)");
   requirePositive(s, s.encoder.sigma, "encoder.sigma");
   if (!(s.encoder.lambdaPerCell >= 0.0)) reject(s, "encoder.lambda_per_cell", "must be >= 0");
   if (s.encoder.maxInterval < 1 || s.encoder.maxInterval > 1000)
@@ -114,8 +114,8 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   if (s.sensor.horizon < 0) reject(s, "sensor.horizon", "must be >= 0");
   if (!(s.priorMean >= 0.0 && s.priorMean <= 1.0)) reject(s, "prior.mean", "must be in [0, 1]");
   if (!(s.planner.epsilon > s.priorMean && s.planner.epsilon <= 1.0))
-    reject(s, "planner.epsilon", "must satisfy prior.mean < epsilon <= 1 (prior.mean = " + std::to_string(s.priorMean) +
-                                     "), got " + std::to_string(s.planner.epsilon));
+    reject(s, "planner.epsilon", "must satisfy prior.mean < epsilon <= 1 (prior.mean = " + formatNumber(s.priorMean) +
+                                     "), got " + formatNumber(s.planner.epsilon));
   if (!(s.planner.a >= 0.0)) reject(s, "planner.a", "must be >= 0");
   if (s.bits.value < 1 || s.bits.value > 16) reject(s, "bits.value", "must be in [1, 16]");
   codebook.checkIndexBits(s.bits.index, s.templatesFile + " (bits.index)");
@@ -123,10 +123,10 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
     reject(s, "templates", "codebook " + s.templatesFile + " needs a full-resolution template (all '#') for FI");
   if (s.decoder != "kalman" && s.decoder != "qp") reject(s, "decoder", "must be 'kalman' or 'qp', got '" + s.decoder + "'");
   if (map.at(s.actor.start) > s.planner.epsilon)
-    reject(s, "actor.start", toString(s.actor.start) + " is impassable (x = " + std::to_string(map.at(s.actor.start)) +
+    reject(s, "actor.start", toString(s.actor.start) + " is impassable (x = " + formatNumber(map.at(s.actor.start)) +
                                  " > planner.epsilon)");
   if (map.at(s.actor.goal) > s.planner.epsilon)
-    reject(s, "actor.goal", toString(s.actor.goal) + " is impassable (x = " + std::to_string(map.at(s.actor.goal)) +
+    reject(s, "actor.goal", toString(s.actor.goal) + " is impassable (x = " + formatNumber(map.at(s.actor.goal)) +
                                 " > planner.epsilon)");
   const LawnmowerPath& p = s.sensor.path;
   if (p.laneLength < 1) reject(s, "sensor.path.lane_length", "must be >= 1");

@@ -18,12 +18,12 @@ nlohmann::json percentilesJson(const Percentiles& p) { return {{"p50", p.p50}, {
 std::string stepsCsv(const std::vector<StepRecord>& steps) {
   std::ostringstream out;
   out << std::setprecision(10);
-  out << "step,actor_row,actor_col,goal_row,goal_col,sensor_row,sensor_col,theta,k,bits,payload_bytes,packed_bytes,"
+  out << "step,actor_row,actor_col,goal_row,goal_col,sensor_row,sensor_col,theta,k,bits,cdr_bytes,packed_bytes,"
          "decoder_ms,encoder_ms,planner_ms,entered_cost,exchange,interval\n";
   for (const StepRecord& s : steps) {
     out << s.step << ',' << s.actorPosition.row << ',' << s.actorPosition.col << ',' << s.goal.row << ',' << s.goal.col << ','
         << s.sensorPosition.row << ',' << s.sensorPosition.col << ',' << s.theta << ',' << s.k << ',' << s.bits << ','
-        << s.serializedBytes << ',' << s.payloadBytes << ',' << s.decoderMs << ',' << s.encoderMs << ',' << s.plannerMs << ','
+        << s.cdrBytes << ',' << s.packedBytes << ',' << s.decoderMs << ',' << s.encoderMs << ',' << s.plannerMs << ','
         << s.enteredCost << ',' << (s.informed ? 1 : 0) << ',' << s.interval << '\n';
   }
   return out.str();
@@ -89,17 +89,6 @@ std::string runSourceJson(const RunOutput& output) {
   return j.dump(2) + "\n";
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << text;
-    if (!out.flush()) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(temporary, path);
-}
-
 std::string summaryJson(const RunOutput& output) {
   const RunSummary& s = output.summary;
   nlohmann::json j = {
@@ -111,7 +100,7 @@ std::string summaryJson(const RunOutput& output) {
       {"reached_goal", s.reachedGoal},
       {"accumulated_cost", s.accumulatedCost},
       {"bits_total", s.bitsTotal},
-      {"payload_bytes_total", s.payloadBytesTotal},
+      {"cdr_bytes_total", s.cdrBytesTotal},
       {"packed_bytes_total", s.packedBytesTotal},
       {"messages", s.messages},
       {"exchanges", s.messages},
@@ -125,6 +114,33 @@ std::string summaryJson(const RunOutput& output) {
       {"planner_ms", percentilesJson(s.plannerMs)},
   };
   return j.dump(2) + "\n";
+}
+
+void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "step,sensor_row,sensor_col,theta,packed_bytes,cdr_bytes,encoder_ms,costs\n";
+  std::vector<double> encoder;
+  for (const SensorStepRecord& s : output.steps) {
+    csv << s.step << ',' << s.position.row << ',' << s.position.col << ',' << s.theta << ',' << s.packedBytes << ','
+        << s.cdrBytes << ',' << s.encoderMs << ',';
+    for (std::size_t i = 0; i < s.costs.size(); ++i) csv << (i ? ";" : "") << s.costs[i];
+    csv << '\n';
+    encoder.push_back(s.encoderMs);
+  }
+  const std::filesystem::path dir(folder);
+  writeFileAtomically((dir / "sensor_steps.csv").string(), csv.str());
+  const nlohmann::ordered_json j = {
+      {"framework", output.framework},
+      {"seed", output.seed},
+      {"messages_sent", output.steps.size()},
+      {"rejected_samples", output.rejectedSamples},
+      {"duplicate_samples", output.duplicateSamples},
+      {"abstraction_resends", output.abstractionResends},
+      {"foreign_samples", output.foreignSamples},
+      {"lost_actor", output.lostActor},
+      {"encoder_ms", percentilesJson(percentiles(encoder))},
+  };
+  writeFileAtomically((dir / "sensor_summary.json").string(), j.dump(2) + "\n");
 }
 
 void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output) {

@@ -1,5 +1,7 @@
 #include "mapcomm/io/RunPicture.hpp"
 
+#include "mapcomm/io/Files.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -306,13 +308,7 @@ std::vector<std::uint8_t> encodePng(const RgbImage& image) {
 
 void writePng(const std::string& path, const RgbImage& image) {
   const std::vector<std::uint8_t> bytes = encodePng(image);
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-      throw std::runtime_error(path + ": cannot write picture");
-  }
-  std::filesystem::rename(temporary, path);
+  writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace mapcomm::io

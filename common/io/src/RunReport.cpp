@@ -128,8 +128,8 @@ std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_
   row("accumulated cost C", number(s.accumulatedCost, 4));
   row("bits B", std::to_string(s.bitsTotal));
   row("messages (abstractions applied)", std::to_string(s.messages));
-  row("payload bytes (serialized samples)", std::to_string(s.payloadBytesTotal));
-  row("packed bytes", std::to_string(s.packedBytesTotal));
+  row("cdr bytes (serialized samples)", std::to_string(s.cdrBytesTotal));
+  row("packed bytes (bit-packed abstractions)", std::to_string(s.packedBytesTotal));
   row("rejected samples", std::to_string(s.rejectedSamples));
   row("sensor timeouts", std::to_string(s.sensorTimeouts));
   row("decoder ms p50 / p99", number(s.decoderMs.p50) + " / " + number(s.decoderMs.p99));

@@ -112,7 +112,8 @@ T get(const YAML::Node& root, const std::string& key, const T& fallback, const s
   try {
     return node->as<T>();
   } catch (const YAML::Exception&) {
-    throw std::invalid_argument(file + ": " + key + " must be " + what);
+    throw std::invalid_argument(file + ": " + key + " must be " + what +
+                                (node->IsScalar() ? ", got '" + node->Scalar() + "'" : std::string()));
   }
 }
 

@@ -1,14 +1,19 @@
 #pragma once
-// The two robots' per-step logic, independent of any transport (the paper's Fig. 3).
+// The two robots' per-step logic, independent of any transport.
 //
-// Step t:
-//   1. Actor::beginStep: the Actor measures its window at p^A_t (noise V^A) and updates its
-//      decoder; it returns the plan packet (p^A_t and pi*_{t-1}).
-//   2. Sensor::respond (steps t < T^S, AS and FI only): the Sensor moves to p^S_t, senses,
-//      updates its mirror with the confirmed abstractions and the overlap with the Actor's
-//      sensing, selects theta_t and returns the bit-packed abstraction packet.
-//   3. Actor::applyAbstraction: validated, decoded and fused with V^S + quantisation variance.
-//   4. Actor::endStep: projection, replanning pi*_t, one move along it, metrics.
+// Where the paper's step lives (Psomiadis et al., Fig. 3: the Actor shares its path pi*, the
+// Sensor selects theta* and sends the abstraction; Algorithm 1: the Actor's decoder):
+//   1. ActorAgent::beginStep: Algorithm 1 line 1, Measure(L^A_t) at p^A_t (noise V^A), and
+//      line 2, Decoder(A^A_t, o^A_t, ...) fusing it; returns the plan packet (p^A_t, pi*_{t-1}):
+//      Fig. 3's Actor -> Sensor arrow.
+//   2. SensorAgent::respond (each exchange before T^S; none in U): the Sensor moves to p^S_t, senses,
+//      runs the same decoder on its mirror (the confirmed abstractions, and Algorithm 1 lines 1-2
+//      only for the overlap with the Actor's sensing), selects theta*_t (eq. 11) and returns the
+//      bit-packed abstraction packet: Fig. 3's Sensor -> Actor arrow.
+//   3. ActorAgent::applyAbstraction: Algorithm 1 line 3, Decoder(A^theta_t, o^theta_t, ...) with
+//      V^S + the quantisation variance, after the packet is validated and decoded.
+//   4. ActorAgent::endStep: Algorithm 1 line 4, Projection into [0, 1] (the decoder's
+//      projectedMean), then the Path Planner replans pi*_t on x_hat_t and the Actor moves one cell.
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -44,8 +49,8 @@ struct StepRecord {
   int k = 0;                    // compressed cells applied
   int interval = 0;             // steps from this exchange to the next (0: no exchange this step)
   long long bits = 0;           // n_t
-  std::size_t payloadBytes = 0; // bit-packed payload bytes
-  std::size_t serializedBytes = 0;  // serialized sample (CDR), set by the transport; 0 in-process
+  std::size_t packedBytes = 0;  // packed_bytes: the bit-packed abstraction, ceil(n_t / 8), no framing
+  std::size_t cdrBytes = 0;     // cdr_bytes: its serialized sample (CDR, encapsulation included)
   double decoderMs = 0.0;       // Actor: own measurement + abstraction fusion + solve
   double encoderMs = 0.0;       // Sensor: selection (filled by the Sensor's side)
   double plannerMs = 0.0;

@@ -19,6 +19,8 @@ struct Cell {
 };
 
 std::string toString(const Cell& cell);  // "[row, col]"
+/// A number in messages, printf's %g: 6 significant digits, so -1e-09 stays -1e-09.
+std::string formatNumber(double value);
 
 /// Map size and index arithmetic. Cheap to copy.
 struct GridShape {

@@ -2,6 +2,7 @@
 // Transport-independent messages between the robots (docs/protocol.md). The DDS adapter
 // (transport/) carries them with a session id; the in-process loop passes them directly. Both go
 // through the same bit packing (PlanCoding, encodePayload) and validation.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +23,11 @@ struct AbstractionPacket {
 
   bool isBye() const { return payload.empty(); }
 };
+
+/// cdr_bytes of an abstraction whose payload is `packedBytes` long: its serialized DDS sample is
+/// the 4-byte CDR encapsulation, session and step (4 bytes each), the sequence length (4), then
+/// the payload (idl/mapcomm.idl). tests/transport/WireCodecTest checks it against the serializer.
+constexpr std::size_t abstractionCdrBytes(std::size_t packedBytes) { return 16 + packedBytes; }
 
 /// Actor -> Sensor at step t: the Actor's position p^A_t, its previous plan pi*_{t-1} and the
 /// acknowledgement of the last abstraction it applied.

@@ -22,8 +22,8 @@ struct RunSummary {
   bool reachedGoal = false;
   double accumulatedCost = 0.0;      // C
   long long bitsTotal = 0;           // B
-  long long packedBytesTotal = 0;    // bit-packed payloads of all applied abstractions
-  long long payloadBytesTotal = 0;   // serialized (CDR) samples of all applied abstractions
+  long long packedBytesTotal = 0;    // packed_bytes of all applied abstractions
+  long long cdrBytesTotal = 0;       // cdr_bytes (serialized samples) of all applied abstractions
   int messages = 0;                  // abstractions applied
   int rejectedSamples = 0;          // malformed, inconsistent, or for a past-unseen / future step
   int duplicateSamples = 0;         // resent or stale samples of steps already handled (ignored)

@@ -8,6 +8,7 @@
 #include "mapcomm/core/Agents.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/RunPicture.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -38,6 +39,31 @@ struct RunOutput {
 /// Throws std::runtime_error naming the file that could not be written.
 void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output);
 
+/// One abstraction the Sensor sent (a row of sensor_steps.csv).
+struct SensorStepRecord {
+  std::uint32_t step = 0;
+  Cell position;
+  int theta = -1;
+  std::size_t packedBytes = 0;  // packed_bytes, as in StepRecord
+  std::size_t cdrBytes = 0;     // cdr_bytes, as in StepRecord
+  double encoderMs = 0.0;
+  std::vector<double> costs;    // J(theta) of every template
+};
+
+struct SensorOutput {
+  std::string framework;
+  std::uint32_t seed = 0;
+  std::vector<SensorStepRecord> steps;
+  int rejectedSamples = 0;
+  int duplicateSamples = 0;
+  int abstractionResends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
+  int foreignSamples = 0;
+  bool lostActor = false;
+};
+
+/// The Sensor's side: sensor_steps.csv and sensor_summary.json (last) in `folder`.
+void writeSensorOutput(const std::string& folder, const SensorOutput& output);
+
 /// summary.json only (for a partial run that must still leave a summary).
 std::string summaryJson(const RunOutput& output);
 
@@ -49,8 +75,5 @@ std::string runSourceJson(const RunOutput& output);
 
 /// final_map.png: the final estimate with every layer of io::drawRunPicture.
 RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output);
-
-/// Writes `text` to `path` through a temporary file and a rename.
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace mapcomm::io

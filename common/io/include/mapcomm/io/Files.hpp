@@ -1,0 +1,22 @@
+#pragma once
+// Writing files: the one atomic-write scheme of the project, and the output-folder check every
+// program makes before any work.
+#include <functional>
+#include <string>
+
+namespace mapcomm::io {
+
+/// Writes `bytes` to `path` through a temporary file beside it (`path` + ".tmp") and a rename,
+/// so that a reader never sees a half-written file. Throws std::runtime_error naming the file.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+/// Creates `folder` if needed and proves that a file can be written in it (a probe file, removed
+/// again). Throws std::invalid_argument naming `flag` (e.g. "--out") and the folder otherwise.
+void checkOutputFolder(const std::string& folder, const std::string& flag = "--out");
+
+/// Where the file adapters report an input they accept with a loss (an 8-bit map): by default
+/// stderr; app::setLog routes it to the program's log.
+void setWarningHandler(std::function<void(const std::string&)> handler);
+void warn(const std::string& message);
+
+}  // namespace mapcomm::io
