@@ -69,19 +69,24 @@ for row in "${TABLE[@]}"; do
     [ "$program" = mapcomm-decoder-timing ] && continue  # built only with Ipopt
     fail "$BIN/$program is missing"
   fi
-  start=$(date +%s%N)
-  set +e
-  timeout 20 "$BIN/$program" "${args[@]}" > "$WORK/stdout" 2> "$WORK/stderr"
-  rc=$?
-  set -e
-  ms=$(( ($(date +%s%N) - start) / 1000000 ))
+  # An unwritable --out within 1 s (before the handshake: the Actor would wait 30 s for a
+  # Sensor); any other bad argument well before a handshake timeout. On a loaded machine a
+  # start-up can be slow, so the 1 s gets three attempts: a program that did any work first
+  # (a DDS participant, a handshake, a mission) never makes it.
+  limit=5000 attempts=1; [ "$fragment" = --out ] && limit=1000 attempts=3
+  for attempt in $(seq 1 $attempts); do
+    start=$(date +%s%N)
+    set +e
+    timeout 20 "$BIN/$program" "${args[@]}" > "$WORK/stdout" 2> "$WORK/stderr"
+    rc=$?
+    set -e
+    ms=$(( ($(date +%s%N) - start) / 1000000 ))
+    [ $ms -lt $limit ] && break
+  done
   what="$program ${args[*]}"
   [ $rc = 2 ] || { cat "$WORK/stdout" "$WORK/stderr"; fail "$what: exit $rc, expected 2"; }
   grep -q "^$program: error: " "$WORK/stderr" || { cat "$WORK/stderr"; fail "$what: no '$program: error:' line"; }
   grep -qF -- "$fragment" "$WORK/stderr" || { cat "$WORK/stderr"; fail "$what: the message does not name $fragment"; }
-  # An unwritable --out within 1 s (before the handshake: the Actor would wait 30 s for a
-  # Sensor); any other bad argument well before a handshake timeout.
-  limit=5000; [ "$fragment" = --out ] && limit=1000
   [ $ms -lt $limit ] || fail "$what: took $ms ms (limit $limit ms)"
   if [ "$program" = mapcomm-run ]; then
     ! grep -q "results in" "$WORK/stdout" || fail "$what: claims results"

@@ -50,38 +50,50 @@ void saveMapImage(const std::string& path, const GridMap& map) {
 std::string provenanceYaml(const std::string& mapFile, const MapProvenance& p) {
   const std::string name = std::filesystem::path(mapFile).filename().string();
   YAML::Emitter out;
-  out.SetStringFormat(YAML::DoubleQuoted);
   out.SetDoublePrecision(10);
-  out << YAML::Comment("Provenance of " + name + ", written by " + p.tool + ".") << YAML::Newline << YAML::BeginMap;
-  out << YAML::Key << "map" << YAML::Value << name;
-  out << YAML::Key << "map_encoding" << YAML::Value
-      << "16-bit grayscale PNG, value = pixel / 65535, pixel row r col c = cell [r, c], row 0 at the top";
-  out << YAML::Key << "source" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "file" << YAML::Value << p.source.file;
-  out << YAML::Key << "sha256" << YAML::Value;
-  if (p.source.sha256) out << *p.source.sha256;
-  else out << YAML::Null;
-  out << YAML::Key << "driver" << YAML::Value << p.source.driver;
-  out << YAML::Key << "band" << YAML::Value << p.source.band;
-  out << YAML::Key << "data_type" << YAML::Value << p.source.dataType;
-  out << YAML::Key << "elevation_unit" << YAML::Value << p.source.elevationUnit;
-  out << YAML::Key << "width" << YAML::Value << p.source.width;
-  out << YAML::Key << "height" << YAML::Value << p.source.height << YAML::EndMap;
-  out << YAML::Key << "window" << YAML::Value << YAML::Comment("DEM pixels; col, row = top-left, 0-based, row 0 at the top")
-      << YAML::BeginMap;
-  out << YAML::Key << "col" << YAML::Value << p.windowCol << YAML::Key << "row" << YAML::Value << p.windowRow;
-  out << YAML::Key << "width" << YAML::Value << p.windowWidth << YAML::Key << "height" << YAML::Value << p.windowHeight
-      << YAML::EndMap;
-  out << YAML::Key << "size" << YAML::Value << YAML::Comment("map cells") << YAML::BeginMap;
-  out << YAML::Key << "width" << YAML::Value << p.cols << YAML::Key << "height" << YAML::Value << p.rows << YAML::EndMap;
-  out << YAML::Key << "resampling" << YAML::Value << p.resampling;
-  out << YAML::Key << "formula" << YAML::Value << p.formula;
-  out << YAML::Key << "border" << YAML::Value << p.border;
-  out << YAML::Key << "min_z" << YAML::Value << p.minZ << YAML::Comment("in the DEM's elevation unit");
-  out << YAML::Key << "max_z" << YAML::Value << p.maxZ;
-  out << YAML::Key << "created_utc" << YAML::Value << p.createdUtc;
-  out << YAML::Key << "tool" << YAML::Value << p.tool;
-  out << YAML::Key << "tool_version" << YAML::Value << p.toolVersion << YAML::EndMap;
+  auto text = [&](const char* key, const std::string& value) {
+    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+  };
+  auto number = [&](const char* key, auto value) { out << YAML::Key << key << YAML::Value << value; };
+  auto section = [&](const char* key, const char* comment) {
+    out << YAML::Key << key << YAML::Value;
+    if (comment) out << YAML::Comment(comment);
+    out << YAML::BeginMap;
+  };
+  out << YAML::Comment("Provenance of " + name + ", written by " + p.tool + ".") << YAML::BeginMap;
+  text("map", name);
+  text("map_encoding", "16-bit grayscale PNG, value = pixel / 65535, pixel row r col c = cell [r, c], row 0 at the top");
+  section("source", nullptr);
+  text("file", p.source.file);
+  if (p.source.sha256) text("sha256", *p.source.sha256);
+  else out << YAML::Key << "sha256" << YAML::Value << YAML::Null;
+  text("driver", p.source.driver);
+  number("band", p.source.band);
+  text("data_type", p.source.dataType);
+  text("elevation_unit", p.source.elevationUnit);
+  number("width", p.source.width);
+  number("height", p.source.height);
+  out << YAML::EndMap;
+  section("window", "DEM pixels; col, row = top-left, 0-based, row 0 at the top");
+  number("col", p.windowCol);
+  number("row", p.windowRow);
+  number("width", p.windowWidth);
+  number("height", p.windowHeight);
+  out << YAML::EndMap;
+  section("size", "map cells");
+  number("width", p.cols);
+  number("height", p.rows);
+  out << YAML::EndMap;
+  text("resampling", p.resampling);
+  text("formula", p.formula);
+  text("border", p.border);
+  number("min_z", p.minZ);
+  out << YAML::Comment("in the DEM's elevation unit");
+  number("max_z", p.maxZ);
+  text("created_utc", p.createdUtc);
+  text("tool", p.tool);
+  text("tool_version", p.toolVersion);
+  out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(mapFile + ".provenance.yaml: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";
 }
