@@ -70,10 +70,16 @@ for row in "${TABLE[@]}"; do
     fail "$BIN/$program is missing"
   fi
   # An unwritable --out within 1 s (before the handshake: the Actor would wait 30 s for a
-  # Sensor); any other bad argument well before a handshake timeout. On a loaded machine a
-  # start-up can be slow, so the 1 s gets three attempts: a program that did any work first
-  # (a DDS participant, a handshake, a mission) never makes it.
-  limit=5000 attempts=1; [ "$fragment" = --out ] && limit=1000 attempts=3
+  # Sensor); any other bad argument well before a handshake timeout. On a loaded machine merely
+  # starting a program (loading Fast DDS) can take a second, so the 1 s is counted on top of the
+  # time `PROGRAM --help` takes just before, and gets three attempts: a program that did any work
+  # first (a DDS participant, a handshake, a mission) never makes it.
+  limit=5000 attempts=1
+  if [ "$fragment" = --out ]; then
+    start=$(date +%s%N)
+    "$BIN/$program" --help > /dev/null
+    limit=$(( 1000 + ($(date +%s%N) - start) / 1000000 )) attempts=3
+  fi
   for attempt in $(seq 1 $attempts); do
     start=$(date +%s%N)
     set +e

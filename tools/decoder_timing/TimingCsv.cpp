@@ -1,5 +1,7 @@
 #include "TimingCsv.hpp"
 
+#include "mapcomm/core/GridMap.hpp"
+
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -10,15 +12,6 @@ namespace {
 const char* kHeader =
     "horizon,decoder,status,steps,mean_decoder_ms,p50_decoder_ms,p99_decoder_ms,accumulated_cost,bits,reached_goal,"
     "seed,wall_seconds";
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 std::string csvLine(const Row& r) {
   std::ostringstream out;
@@ -45,7 +38,7 @@ std::vector<Row> readCsv(const std::string& path) {
       header = false;
       continue;
     }
-    const std::vector<std::string> f = splitCsv(line);
+    const std::vector<std::string> f = splitFields(line, ',');
     if (f.size() != 12) continue;
     try {
       Row r;

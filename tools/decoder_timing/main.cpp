@@ -37,17 +37,9 @@ using namespace mapcomm::decoder_timing;
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) items.push_back(item);
-  return items;
-}
-
 std::vector<int> parseHorizons(const std::string& text) {
   std::vector<int> horizons;
-  for (const std::string& item : splitList(text)) {
+  for (const std::string& item : splitFields(text, ',')) {
     std::size_t used = 0;
     int h = -1;
     try {
@@ -106,10 +98,9 @@ int main(int argc, char** argv) {
     const std::uint32_t seed = app::parseSeed(seedText);
     if (!(runTimeout > 0.0)) throw std::invalid_argument("--run-timeout must be > 0, got " + formatNumber(runTimeout));
     const std::vector<int> horizons = parseHorizons(horizonsText);
-    const std::vector<std::string> decoders = splitList(decodersText);
+    const std::vector<std::string> decoders = splitFields(decodersText, ',');
     for (const std::string& d : decoders)
       if (d != "kalman" && d != "qp") throw std::invalid_argument("--decoders: '" + d + "' is not kalman or qp");
-    if (decoders.empty()) throw std::invalid_argument("--decoders: give kalman, qp or both");
     io::checkOutputFolder(outDir);
     const std::string csvPath = (std::filesystem::path(outDir) / "decoder_timing.csv").string();
     std::vector<Row> rows = readCsv(csvPath);

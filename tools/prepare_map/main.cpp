@@ -84,17 +84,8 @@ bool parseInt(const std::string& text, int& value) {
   return ec == std::errc() && ptr == end;
 }
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, separator)) parts.push_back(part);
-  if (!text.empty() && text.back() == separator) parts.emplace_back();
-  return parts;
-}
-
 PixelWindow parseWindow(const std::string& text) {
-  const std::vector<std::string> parts = split(text, ',');
+  const std::vector<std::string> parts = mapcomm::splitFields(text, ',');
   PixelWindow w;
   if (parts.size() != 4 || !parseInt(parts[0], w.col) || !parseInt(parts[1], w.row) || !parseInt(parts[2], w.width) ||
       !parseInt(parts[3], w.height))
@@ -107,7 +98,7 @@ PixelWindow parseWindow(const std::string& text) {
 std::pair<int, int> parseSize(const std::string& text) {
   std::string lower = text;
   std::replace(lower.begin(), lower.end(), 'X', 'x');
-  const std::vector<std::string> parts = split(lower, 'x');
+  const std::vector<std::string> parts = mapcomm::splitFields(lower, 'x');
   int cols = 0;
   int rows = 0;
   if (parts.size() != 2 || !parseInt(parts[0], cols) || !parseInt(parts[1], rows))

@@ -21,14 +21,6 @@ std::ifstream openRequired(const fs::path& path, const std::string& writtenBy) {
   return in;
 }
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) fields.push_back(field);
-  return fields;
-}
-
 }  // namespace
 
 RunFolder readRunFolder(const std::string& folder) {
@@ -65,7 +57,7 @@ RunFolder readRunFolder(const std::string& folder) {
   std::ifstream stepsIn = openRequired(stepsPath, "one row per step");
   std::string line;
   std::getline(stepsIn, line);
-  const std::vector<std::string> header = splitCsv(line);
+  const std::vector<std::string> header = splitFields(line, ',');
   auto column = [&](const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return i;
@@ -77,7 +69,7 @@ RunFolder readRunFolder(const std::string& folder) {
   while (std::getline(stepsIn, line)) {
     ++lineNumber;
     if (line.empty()) continue;
-    const std::vector<std::string> f = splitCsv(line);
+    const std::vector<std::string> f = splitFields(line, ',');
     try {
       RecordedStep step;
       step.step = std::stoi(f.at(stepColumn));

@@ -13,14 +13,6 @@
 namespace mapcomm::tools {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) fields.push_back(field);
-  return fields;
-}
-
 int column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return static_cast<int>(i);
@@ -36,21 +28,21 @@ bool mergeSensorTimings(const std::string& folder) {
   if (!sensorIn || !actorIn || !summaryIn) return false;
   std::string line;
   std::getline(sensorIn, line);
-  const std::vector<std::string> sensorHeader = split(line);
+  const std::vector<std::string> sensorHeader = splitFields(line, ',');
   const int stepColumn = column(sensorHeader, "step"), encoderColumn = column(sensorHeader, "encoder_ms");
   std::map<std::string, std::string> encoderByStep;
   while (std::getline(sensorIn, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = splitFields(line, ',');
     if (static_cast<int>(f.size()) > encoderColumn) encoderByStep[f[static_cast<std::size_t>(stepColumn)]] = f[static_cast<std::size_t>(encoderColumn)];
   }
   std::getline(actorIn, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = splitFields(line, ',');
   const int actorStep = column(header, "step"), actorEncoder = column(header, "encoder_ms"), theta = column(header, "theta");
   std::ostringstream merged;
   merged << line << '\n';
   std::vector<double> applied;  // encoder times of the abstractions the Actor applied
   while (std::getline(actorIn, line)) {
-    std::vector<std::string> f = split(line);
+    std::vector<std::string> f = splitFields(line, ',');
     auto it = encoderByStep.find(f[static_cast<std::size_t>(actorStep)]);
     if (it != encoderByStep.end() && f[static_cast<std::size_t>(theta)] != "-1") {
       f[static_cast<std::size_t>(actorEncoder)] = it->second;

@@ -15,6 +15,15 @@ std::string formatNumber(double value) {
   return text;
 }
 
+std::vector<std::string> splitFields(const std::string& text, char separator) {
+  std::vector<std::string> fields(1);
+  for (char c : text) {
+    if (c == separator) fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
 std::vector<int> windowCells(const GridShape& grid, const WindowShape& window, const Cell& centre) {
   std::vector<int> cells;
   cells.reserve(static_cast<std::size_t>(window.cellCount()));

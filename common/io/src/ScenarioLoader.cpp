@@ -75,14 +75,6 @@ void checkKeys(const YAML::Node& node, const std::string& prefix, const std::str
   }
 }
 
-std::vector<std::string> splitKey(const std::string& key) {
-  std::vector<std::string> parts;
-  std::stringstream stream(key);
-  std::string part;
-  while (std::getline(stream, part, '.')) parts.push_back(part);
-  return parts;
-}
-
 // Recursion, not reassignment: assigning yaml-cpp nodes copies content into the tree.
 std::optional<YAML::Node> lookupParts(const YAML::Node& node, const std::vector<std::string>& parts, std::size_t i) {
   if (i == parts.size()) return node;
@@ -93,7 +85,7 @@ std::optional<YAML::Node> lookupParts(const YAML::Node& node, const std::vector<
 }
 
 std::optional<YAML::Node> lookup(const YAML::Node& root, const std::string& key) {
-  return lookupParts(root, splitKey(key), 0);
+  return lookupParts(root, splitFields(key, '.'), 0);
 }
 
 void assignParts(YAML::Node node, const std::vector<std::string>& parts, std::size_t i, const YAML::Node& value) {
@@ -144,7 +136,7 @@ void setOverride(YAML::Node& root, const std::string& assignment, const std::str
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("--set " + key + ": value is not valid YAML: " + e.what());
   }
-  assignParts(root, splitKey(key), 0, value);
+  assignParts(root, splitFields(key, '.'), 0, value);
 }
 
 std::string readFile(const std::string& path, const std::string& what) {

@@ -21,6 +21,9 @@ struct Cell {
 std::string toString(const Cell& cell);  // "[row, col]"
 /// A number in messages, printf's %g: 6 significant digits, so -1e-09 stays -1e-09.
 std::string formatNumber(double value);
+/// The fields of `text` between the separators: n separators give n + 1 fields, so "a,,b," is
+/// "a", "", "b", "" and "" is one empty field (a CSV line, a dotted key, a list argument).
+std::vector<std::string> splitFields(const std::string& text, char separator);
 
 /// Map size and index arithmetic. Cheap to copy.
 struct GridShape {
