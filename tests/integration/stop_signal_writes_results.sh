@@ -30,3 +30,18 @@ set -e
 [ $sensor_rc = 130 ] || fail "sensor exit $sensor_rc, expected 130"
 [ -f "$WORK/s/sensor_summary.json" ] || fail "sensor results missing"
 echo "both stopped cleanly; actor after 6 steps"
+# mapcomm-simulate, stopped during the Mars run (188 steps, seconds long): the steps so far.
+MARS=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/mars/scenario.yaml
+"$BIN/mapcomm-simulate" "$MARS" --framework as --out "$WORK/sim" > "$WORK/sim.log" 2>&1 &
+sim=$!
+sleep 1
+kill -TERM $sim
+set +e
+wait $sim; sim_rc=$?
+set -e
+cat "$WORK/sim.log"
+[ $sim_rc = 130 ] || fail "simulate exit $sim_rc, expected 130"
+[ "$(json "$WORK/sim/summary.json" reached_goal)" = "False" ] || fail "simulate: reached_goal should be false"
+[ "$(json "$WORK/sim/summary.json" steps)" -lt 188 ] || fail "simulate: the whole run, not the steps so far"
+[ "$(($(wc -l < "$WORK/sim/steps.csv") - 1))" = "$(json "$WORK/sim/summary.json" steps)" ] || fail "simulate: steps.csv and summary.json disagree"
+echo "mapcomm-simulate stopped after $(json "$WORK/sim/summary.json" steps) steps, results written"

@@ -1,5 +1,8 @@
 // mapcomm-simulate: the frameworks' step loop in one process (no DDS), the same agents and
 // packets as the two-process run; for batch experiments and as the reference in tests.
+//
+// Exit codes: 0 reached the goal, 4 did not (step limit), 2 bad input, 130 stopped by
+//             SIGINT/SIGTERM (the steps so far written).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -7,6 +10,7 @@
 #include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
@@ -29,12 +33,14 @@ int main(int argc, char** argv) {
     app::parseCommandLine(cli, argc, argv);
     app::setLog("mapcomm-simulate", app::parseLogLevel(logLevel));
     app::keepFreedMemory();
+    app::installStopHandlers();  // SIGINT / SIGTERM: the steps so far are written, exit 130
     const std::uint32_t seedValue = app::parseSeed(seed);
     const Framework f = parseFramework(framework);
     io::checkOutputFolder(outDir);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
-    InProcessResult result =
-        runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, seedValue, app::decoderFactoryFor(loaded.scenario));
+    InProcessResult result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, seedValue,
+                                          app::decoderFactoryFor(loaded.scenario), {}, app::stopRequested);
+    const bool interrupted = app::stopRequested();
     for (StepRecord& step : result.steps)
       if (step.informed) step.cdrBytes = abstractionCdrBytes(step.packedBytes);  // what the same sample costs over DDS
     io::RunOutput output;
@@ -47,10 +53,11 @@ int main(int argc, char** argv) {
     output.sensorPositions = result.sensorPositions;
     output.source = {&loaded, scenarioFile, overrides};
     io::writeRunOutput(outDir, loaded.map.shape(), output);
-    std::cout << "mapcomm-simulate: " << toString(f) << " seed " << seedValue << ": " << output.summary.steps << " steps, "
+    std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": " << output.summary.steps << " steps, "
               << (output.summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
               << output.summary.accumulatedCost << ", bits " << output.summary.bitsTotal << "; results in " << outDir
               << std::endl;
+    if (interrupted) return 130;
     return output.summary.reachedGoal ? 0 : 4;
   } catch (const std::exception& e) {
     app::logError(e.what());

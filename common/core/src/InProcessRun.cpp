@@ -6,12 +6,12 @@ namespace mapcomm {
 
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
                              Framework framework, std::uint64_t seed, const DecoderFactory& decoderFactory,
-                             const StepObserver& observer) {
+                             const StepObserver& observer, const std::function<bool()>& stopRequested) {
   ActorAgent actor(scenario, truth, &codebook, framework, seed, decoderFactory);
   std::unique_ptr<SensorAgent> sensor;
   if (framework != Framework::Uninformed) sensor = std::make_unique<SensorAgent>(scenario, truth, codebook, framework, seed);
   InProcessResult result;
-  while (!actor.done()) {
+  while (!actor.done() && !(stopRequested && stopRequested())) {
     const PlanPacket plan = actor.beginStep();
     double encoderMs = 0.0;
     if (sensor && plan.step < static_cast<std::uint32_t>(sensor->horizon()) && actor.exchangeDue()) {

@@ -22,9 +22,11 @@ struct InProcessResult {
 /// change the Actor's state other than through reads of its decoder's estimate.
 using StepObserver = std::function<void(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record)>;
 
+/// Runs until the Actor is done, or until `stopRequested` (polled before each step) says stop:
+/// then the result holds the steps so far.
 InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, const Codebook& codebook,
                              Framework framework, std::uint64_t seed,
                              const DecoderFactory& decoderFactory = kalmanDecoderFactory(),
-                             const StepObserver& observer = {});
+                             const StepObserver& observer = {}, const std::function<bool()>& stopRequested = {});
 
 }  // namespace mapcomm
