@@ -47,6 +47,7 @@ TABLE=(
   "mapcomm-replay|--every|$WORK/ok|--out|$WORK/r.gif|--every|abc"
   "mapcomm-replay|--bogus|$WORK/ok|--out|$WORK/r.gif|--bogus"
   "mapcomm-replay|--out|$WORK/ok"
+  "mapcomm-replay|--out|$WORK/ok|--out|/proc/mapcomm-unwritable/r.gif"
   "mapcomm-prepare-map|--window|dem.tif|--out|$WORK/m.png|--window|1,2"
   "mapcomm-prepare-map|--size|dem.tif|--out|$WORK/m.png|--size|4by4"
   "mapcomm-prepare-map|--out|dem.tif"

@@ -6,6 +6,7 @@
 // Exit codes: 0 written, 2 bad input (a missing or foreign file in RUN_DIR, a bad --out).
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 #include "AnimationWriter.hpp"
@@ -14,6 +15,7 @@
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/RunPicture.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -99,6 +101,8 @@ int main(int argc, char** argv) {
     app::parseCommandLine(cli, argc, argv);
     if (settings.stepsPerFrame < 1 || settings.stepsPerFrame > kMaxStepsPerFrame)
       throw std::invalid_argument("--every must be in 1.." + std::to_string(kMaxStepsPerFrame) + ", got " + std::to_string(settings.stepsPerFrame));
+    const std::filesystem::path folder = std::filesystem::path(settings.out).parent_path();
+    io::checkOutputFolder(folder.empty() ? "." : folder.string());  // before the re-simulation
     return replay(settings);
   } catch (const std::exception& e) {
     app::logError(e.what());
