@@ -1,5 +1,6 @@
 #pragma once
-// Map files: grayscale PNG, 16-bit (value = pixel / 65535) or 8-bit (value = pixel / 255).
+// Map files: grayscale PNG, 16-bit (value = pixel / 65535) or 8-bit (value = pixel / 255, read with
+// a warning: io::warn).
 // Pixel row r, column c is cell [r, c] (row 0 at the top), the project's position convention.
 #include <optional>
 #include <string>
