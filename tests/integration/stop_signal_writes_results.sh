@@ -19,26 +19,26 @@ for f in summary.json steps.csv estimate.csv final_map.png; do [ -f "$WORK/a/$f"
 [ "$(json "$WORK/a/summary.json" reached_goal)" = "False" ] || fail "reached_goal should be false"
 [ "$(json "$WORK/a/summary.json" steps)" = 6 ] || fail "expected 5 informed steps and the interrupted one"
 [ "$(json "$WORK/a/summary.json" messages)" = 5 ] || fail "messages"
+# LOG SECONDS PROGRAM ARGS...: runs PROGRAM (output to LOG), sends it SIGTERM after SECONDS and
+# prints its exit code.
+term_after() {
+  local log=$1 seconds=$2 pid rc
+  shift 2
+  "$@" > "$log" 2>&1 &
+  pid=$!
+  sleep "$seconds"
+  kill -TERM $pid
+  wait $pid && rc=0 || rc=$?
+  echo $rc
+}
 # The Sensor, stopped while it waits for its Actor.
-timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s" > "$WORK/sensor.log" 2>&1 &
-sensor=$!
-sleep 1
-kill -TERM $sensor
-set +e
-wait $sensor; sensor_rc=$?
-set -e
+sensor_rc=$(term_after "$WORK/sensor.log" 1 timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s")
 [ $sensor_rc = 130 ] || fail "sensor exit $sensor_rc, expected 130"
 [ -f "$WORK/s/sensor_summary.json" ] || fail "sensor results missing"
 echo "both stopped cleanly; actor after 6 steps"
 # mapcomm-simulate, stopped during the Mars run (188 steps, seconds long): the steps so far.
 MARS=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/mars/scenario.yaml
-"$BIN/mapcomm-simulate" "$MARS" --framework as --out "$WORK/sim" > "$WORK/sim.log" 2>&1 &
-sim=$!
-sleep 1
-kill -TERM $sim
-set +e
-wait $sim; sim_rc=$?
-set -e
+sim_rc=$(term_after "$WORK/sim.log" 1 "$BIN/mapcomm-simulate" "$MARS" --framework as --out "$WORK/sim")
 cat "$WORK/sim.log"
 [ $sim_rc = 130 ] || fail "simulate exit $sim_rc, expected 130"
 [ "$(json "$WORK/sim/summary.json" reached_goal)" = "False" ] || fail "simulate: reached_goal should be false"
