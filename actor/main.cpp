@@ -194,7 +194,7 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Act
           out.lastApplied = step.applied->step;
         }
         StepRecord done = actor.endStep();
-        done.serializedBytes = step.serializedBytes;
+        done.cdrBytes = step.cdrBytes;
         if (done.informed) output.sensorPositions.push_back(done.sensorPosition);
         output.steps.push_back(done);
         if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.step));
@@ -215,6 +215,7 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Act
 }
 
 int run(const app::RunOptions& options) {
+  io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
@@ -287,7 +288,7 @@ int run(const app::RunOptions& options) {
         ++counters.sensorTimeouts;
         journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Unpaired), {});
         state = SensorState::None;
-        app::logWarn("no Sensor answered within " + std::to_string(options.handshakeTimeoutSeconds) +
+        app::logWarn("no Sensor answered within " + formatNumber(options.handshakeTimeoutSeconds) +
                      " s: continuing uninformed");
       } else {
         if (state == SensorState::Paired) ++counters.sensorTimeouts;
@@ -341,7 +342,7 @@ int run(const app::RunOptions& options) {
       } else if (outcome == SensorLink::Outcome::Silent) {
         state = SensorState::Lost;
         app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within --peer-timeout (" +
-                     std::to_string(options.peerTimeoutSeconds) +
+                     formatNumber(options.peerTimeoutSeconds) +
                      " s): the Sensor is gone, continuing uninformed until it returns");
       }
     }
@@ -349,13 +350,13 @@ int run(const app::RunOptions& options) {
       withoutSensor = true;
     app::crashPoint("step", plan.step);
     StepRecord record = actor.endStep();
-    record.serializedBytes = serialized;
+    record.cdrBytes = serialized;
     app::ActorStepRecord journaled;
     journaled.step = plan.step;
     journaled.resync = resync;
     journaled.withoutSensor = withoutSensor;
     journaled.applied = applied;
-    journaled.serializedBytes = static_cast<std::uint32_t>(serialized);
+    journaled.cdrBytes = static_cast<std::uint32_t>(serialized);
     counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
     journaled.counters = counters;
     // A step cut short by SIGINT/SIGTERM goes into the results as before, not into the journal:
@@ -391,7 +392,7 @@ int run(const app::RunOptions& options) {
   const RunSummary& s = output.summary;
   std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
             << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
-            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", payload bytes " << s.payloadBytesTotal
+            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", cdr bytes " << s.cdrBytesTotal
             << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
             << s.sensorTimeouts << ", sensor gaps " << s.sensorGaps.size() << "; results in " << options.outDir << std::endl;
   if (interrupted) return 130;

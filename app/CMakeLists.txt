@@ -3,6 +3,7 @@
 # setting and the choice of the Actor's decoder.
 add_library(mapcomm_app
   src/Allocator.cpp
+  src/CommandLine.cpp
   src/CrashPoint.cpp
   src/DecoderChoice.cpp
   src/Log.cpp

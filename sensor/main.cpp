@@ -8,10 +8,7 @@
 // Exit codes: 0 done, 2 bad input, refused peer or a journal of another run, 3 lost the Actor
 //             (no plan within --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written).
 #include <chrono>
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CrashPoint.hpp"
@@ -37,45 +34,11 @@ using transport::Wait;
 
 milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
 
-struct SensorStep {
-  std::uint32_t step;
-  Cell position;
-  int theta;
-  std::size_t payloadBytes;
-  std::size_t serializedBytes;
-  double encoderMs;
-  std::vector<double> costs;
-};
-
 struct SensorCounters {
   int rejected = 0;
   int duplicates = 0;
   int resends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
 };
-
-void writeSensorOutput(const std::string& folder, const std::vector<SensorStep>& steps, const SensorCounters& counters,
-                       int foreign, bool lostActor, const std::string& framework, std::uint32_t seed) {
-  std::filesystem::create_directories(folder);
-  std::ostringstream csv;
-  csv << std::setprecision(10) << "step,sensor_row,sensor_col,theta,payload_bytes,serialized_bytes,encoder_ms,costs\n";
-  std::vector<double> encoder;
-  for (const SensorStep& s : steps) {
-    csv << s.step << ',' << s.position.row << ',' << s.position.col << ',' << s.theta << ',' << s.payloadBytes << ','
-        << s.serializedBytes << ',' << s.encoderMs << ',';
-    for (std::size_t i = 0; i < s.costs.size(); ++i) csv << (i ? ";" : "") << s.costs[i];
-    csv << '\n';
-    encoder.push_back(s.encoderMs);
-  }
-  io::writeFileAtomically((std::filesystem::path(folder) / "sensor_steps.csv").string(), csv.str());
-  const Percentiles p = percentiles(encoder);
-  std::ostringstream json;
-  json << std::setprecision(10) << "{\n  \"framework\": \"" << framework << "\",\n  \"seed\": " << seed
-       << ",\n  \"messages_sent\": " << steps.size() << ",\n  \"rejected_samples\": " << counters.rejected
-       << ",\n  \"duplicate_samples\": " << counters.duplicates << ",\n  \"abstraction_resends\": " << counters.resends
-       << ",\n  \"foreign_samples\": " << foreign << ",\n  \"lost_actor\": " << (lostActor ? "true" : "false")
-       << ",\n  \"encoder_ms\": {\"p50\": " << p.p50 << ", \"p99\": " << p.p99 << "}\n}\n";
-  io::writeFileAtomically((std::filesystem::path(folder) / "sensor_summary.json").string(), json.str());
-}
 
 // A plan after our last abstraction that does not acknowledge it: the Actor went on without it
 // (we were silent or gone), so the next exchange that abstraction named (ASW) does not hold.
@@ -94,7 +57,7 @@ struct Replayed {
 // plans in the same order give the same mirror, noise stream and abstractions, checked against
 // the CRC of each abstraction sent. Throws std::runtime_error naming the journal on any mismatch.
 Replayed replay(const io::JournalContents& journal, const std::string& path, SensorAgent& sensor,
-                std::vector<SensorStep>& steps) {
+                std::vector<io::SensorStepRecord>& steps) {
   Replayed out;
   for (std::size_t i = 0; i < journal.records.size(); ++i) {
     const io::JournalRecord& record = journal.records[i];
@@ -116,7 +79,7 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Sen
           throw std::runtime_error(what + ": replaying step " + std::to_string(plan.step) +
                                    " gave another abstraction than the one sent (another build or scenario files?)");
         const std::size_t serialized = transport::serializedSize(transport::toWire(out.paired->sessionId, packet));
-        steps.push_back(SensorStep{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
+        steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                    serialized, answered.encoderMs, sensor.lastCosts()});
         out.answered = packet;
         break;
@@ -134,6 +97,7 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Sen
 int run(const app::RunOptions& options) {
   if (options.framework == Framework::Uninformed)
     throw std::invalid_argument("--framework u runs no Sensor (start only mapcomm-actor)");
+  io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
@@ -144,7 +108,7 @@ int run(const app::RunOptions& options) {
       options, io::JournalHeader{"sensor", loaded.hash, options.seed, mine.framework, options.session, mine.nonce});
   mine.nonce = journal.header.nonce;
   SensorCounters counters;
-  std::vector<SensorStep> steps;
+  std::vector<io::SensorStepRecord> steps;
   Replayed resumed;
   if (journal.resumed) {
     resumed = replay(*journal.resumed, journal.writer.path(), sensor, steps);
@@ -152,7 +116,8 @@ int run(const app::RunOptions& options) {
     app::logInfo("replayed " + std::to_string(steps.size()) + " answered plans; next step " + std::to_string(mine.step));
   }
   auto writeOutput = [&](bool lostActor, int foreign) {
-    writeSensorOutput(options.outDir, steps, counters, foreign, lostActor, mine.framework, options.seed);
+    io::writeSensorOutput(options.outDir, {mine.framework, options.seed, steps, counters.rejected, counters.duplicates,
+                                           counters.resends, foreign, lostActor});
   };
   if (resumed.actorFinished) {  // the run was over: only the results were missing
     writeOutput(false, 0);
@@ -179,7 +144,7 @@ int run(const app::RunOptions& options) {
       return 130;
     case transport::HandshakeOutcome::NoPeer:
       writeOutput(true, session.foreignSamples());
-      app::logError(std::string("no Actor answered within ") + std::to_string(options.handshakeTimeoutSeconds) + " s" +
+      app::logError("no Actor answered within " + formatNumber(options.handshakeTimeoutSeconds) + " s" +
                     (resumed.paired ? " (the one this run was paired with)" : ""));
       return 3;
   }
@@ -279,7 +244,7 @@ int run(const app::RunOptions& options) {
     sendAbstraction(packet);
     app::crashPoint("sent", packet.step);
     answered = packet;
-    steps.push_back(SensorStep{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
+    steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     app::logDebug("answered step " + std::to_string(packet.step) + " theta " + std::to_string(sensor.lastTheta()));
   }
@@ -292,7 +257,7 @@ int run(const app::RunOptions& options) {
   }
   if (lostActor && !actorFinished) {
     app::logError("lost the Actor: no plan for step " + std::to_string(sensor.nextExchange()) + " within " +
-                  std::to_string(options.peerTimeoutSeconds) + " s");
+                  formatNumber(options.peerTimeoutSeconds) + " s");
     return 3;
   }
   std::cout << "mapcomm-sensor: done, framework " << mine.framework << ", seed " << options.seed << ": " << steps.size()

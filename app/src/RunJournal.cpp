@@ -40,7 +40,7 @@ std::vector<std::uint8_t> encodeRecord(const ActorStepRecord& r) {
   const std::uint8_t flags = (r.resync ? kResync : 0) | (r.withoutSensor ? kWithoutSensor : 0) | (r.applied ? kApplied : 0);
   w.u32(r.step).u8(flags);
   if (r.applied) w.u32(r.applied->step).bytes(r.applied->payload);
-  w.u32(r.serializedBytes);
+  w.u32(r.cdrBytes);
   putCounters(w, r.counters);
   return w.data();
 }
@@ -74,7 +74,7 @@ ActorStepRecord decodeActorStepRecord(const io::JournalRecord& record, const std
     packet.payload = r.bytes();
     s.applied = std::move(packet);
   }
-  s.serializedBytes = r.u32();
+  s.cdrBytes = r.u32();
   s.counters = getCounters(r);
   r.finish();
   return s;

@@ -24,19 +24,19 @@ baseline() {
 # (folders) equal the uninterrupted run's, timings and counters of resends aside.
 same_results() {
   local ba=$1 bs=$2 ra=$3 rs=$4
-  # step, positions, goal, sensor position, theta, k, bits, payload bytes, packed bytes, entered cost, exchange, interval
+  # step, positions, goal, sensor position, theta, k, bits, cdr bytes, packed bytes, entered cost, exchange, interval
   diff <(cut -d, -f1-12,16-18 "$ba/steps.csv") <(cut -d, -f1-12,16-18 "$ra/steps.csv") > "$ra/steps.diff" ||
     { head -5 "$ra/steps.diff"; return 1; }
   python3 - "$ba/summary.json" "$ra/summary.json" <<'PY' || return 1
 import json, sys
 base, run = (json.load(open(f)) for f in sys.argv[1:3])
-for key in ("steps", "reached_goal", "accumulated_cost", "bits_total", "payload_bytes_total", "packed_bytes_total",
+for key in ("steps", "reached_goal", "accumulated_cost", "bits_total", "cdr_bytes_total", "packed_bytes_total",
             "messages", "sensor_gaps"):
     if base[key] != run[key]:
         sys.exit("%s: %s uninterrupted, %s resumed" % (key, base[key], run[key]))
 PY
   cmp -s "$ba/estimate.csv" "$ra/estimate.csv" || { echo "final estimates differ"; return 1; }
-  # The Sensor's side: step, position, theta, payload and CDR bytes, J(theta) of every template.
+  # The Sensor's side: step, position, theta, packed and CDR bytes, J(theta) of every template.
   diff <(cut -d, -f1-6,8 "$bs/sensor_steps.csv") <(cut -d, -f1-6,8 "$rs/sensor_steps.csv") > "$ra/sensor.diff" ||
     { echo "sensor_steps.csv differs:"; head -5 "$ra/sensor.diff"; return 1; }
 }

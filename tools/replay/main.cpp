@@ -6,13 +6,16 @@
 // Exit codes: 0 written, 2 bad input (a missing or foreign file in RUN_DIR, a bad --out).
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 #include "AnimationWriter.hpp"
 #include "RunFolder.hpp"
+#include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/RunPicture.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -93,11 +96,13 @@ int main(int argc, char** argv) {
   cli.add_option("--every", settings.stepsPerFrame, "steps per frame, 1..10");
   cli.add_option("--fps", settings.framesPerSecond, "frames per second, 1..50");
   cli.add_option("--scenario", settings.scenarioOverride, "the scenario file, if it has moved since the run (default: run.json's)");
-  CLI11_PARSE(cli, argc, argv);
   app::setLog("mapcomm-replay", app::LogLevel::Info);
   try {
+    app::parseCommandLine(cli, argc, argv);
     if (settings.stepsPerFrame < 1 || settings.stepsPerFrame > kMaxStepsPerFrame)
       throw std::invalid_argument("--every must be in 1.." + std::to_string(kMaxStepsPerFrame) + ", got " + std::to_string(settings.stepsPerFrame));
+    const std::filesystem::path folder = std::filesystem::path(settings.out).parent_path();
+    io::checkOutputFolder(folder.empty() ? "." : folder.string());  // before the re-simulation
     return replay(settings);
   } catch (const std::exception& e) {
     app::logError(e.what());

@@ -1,8 +1,11 @@
 #include "mapcomm/io/MapImage.hpp"
 
+#include "mapcomm/io/Files.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
 #include <stdexcept>
 
 namespace mapcomm::io {
@@ -19,6 +22,8 @@ GridMap loadMapImage(const std::string& path) {
     scale = 1.0 / 65535.0;
   } else if (image.depth() == CV_8U) {
     scale = 1.0 / 255.0;
+    warn(path + ": an 8-bit map image: its values have 256 levels (steps of 1/255), a 16-bit map's 65536; "
+                "precision is lost (mapcomm-prepare-map writes 16-bit maps)");
   } else {
     throw std::runtime_error(path + ": map image must be 8- or 16-bit grayscale");
   }
@@ -37,9 +42,72 @@ void saveMapImage(const std::string& path, const GridMap& map) {
   for (int r = 0; r < map.shape().rows; ++r)
     for (int c = 0; c < map.shape().cols; ++c)
       image.at<std::uint16_t>(r, c) = static_cast<std::uint16_t>(std::lround(map.at(Cell{r, c}) * 65535.0));
-  const std::string temporary = path + ".tmp.png";
-  if (!cv::imwrite(temporary, image)) throw std::runtime_error(path + ": cannot write map image");
-  std::filesystem::rename(temporary, path);
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", image, png)) throw std::runtime_error(path + ": cannot encode the map image");
+  writeFileAtomically(path, std::string(png.begin(), png.end()));
+}
+
+std::string provenanceYaml(const std::string& mapFile, const MapProvenance& p) {
+  const std::string name = std::filesystem::path(mapFile).filename().string();
+  YAML::Emitter out;
+  out.SetDoublePrecision(10);
+  auto text = [&](const char* key, const std::string& value) {
+    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+  };
+  auto number = [&](const char* key, auto value) { out << YAML::Key << key << YAML::Value << value; };
+  auto section = [&](const char* key, const char* comment) {
+    out << YAML::Key << key << YAML::Value;
+    if (comment) out << YAML::Comment(comment);
+    out << YAML::BeginMap;
+  };
+  out << YAML::Comment("Provenance of " + name + ", written by " + p.tool + ".") << YAML::BeginMap;
+  text("map", name);
+  text("map_encoding", "16-bit grayscale PNG, value = pixel / 65535, pixel row r col c = cell [r, c], row 0 at the top");
+  section("source", nullptr);
+  text("file", p.source.file);
+  if (p.source.sha256) text("sha256", *p.source.sha256);
+  else out << YAML::Key << "sha256" << YAML::Value << YAML::Null;
+  text("driver", p.source.driver);
+  number("band", p.source.band);
+  text("data_type", p.source.dataType);
+  text("elevation_unit", p.source.elevationUnit);
+  number("width", p.source.width);
+  number("height", p.source.height);
+  out << YAML::EndMap;
+  section("window", "DEM pixels; col, row = top-left, 0-based, row 0 at the top");
+  number("col", p.windowCol);
+  number("row", p.windowRow);
+  number("width", p.windowWidth);
+  number("height", p.windowHeight);
+  out << YAML::EndMap;
+  section("size", "map cells");
+  number("width", p.cols);
+  number("height", p.rows);
+  out << YAML::EndMap;
+  text("resampling", p.resampling);
+  text("formula", p.formula);
+  text("border", p.border);
+  number("min_z", p.minZ);
+  out << YAML::Comment("in the DEM's elevation unit");
+  number("max_z", p.maxZ);
+  text("created_utc", p.createdUtc);
+  text("tool", p.tool);
+  text("tool_version", p.toolVersion);
+  out << YAML::EndMap;
+  if (!out.good()) throw std::runtime_error(mapFile + ".provenance.yaml: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
+void saveMapWithProvenance(const std::string& path, const GridMap& map, const MapProvenance& provenance) {
+  const std::string sidecar = path + ".provenance.yaml";
+  writeFileAtomically(sidecar, provenanceYaml(path, provenance));
+  try {
+    saveMapImage(path, map);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(sidecar, ignored);
+    throw;
+  }
 }
 
 }  // namespace mapcomm::io

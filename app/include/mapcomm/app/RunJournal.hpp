@@ -37,7 +37,7 @@ struct ActorStepRecord {
   bool resync = false;         // ActorAgent::exchangeNow() was called before beginStep
   bool withoutSensor = false;  // a step of a sensor gap (summary.json sensor_gaps)
   std::optional<AbstractionPacket> applied;  // the abstraction applied in this step
-  std::uint32_t serializedBytes = 0;         // its CDR size (steps.csv payload_bytes)
+  std::uint32_t cdrBytes = 0;                // its CDR size (steps.csv cdr_bytes)
   ActorCounters counters;                    // after this step
 };
 
