@@ -178,12 +178,18 @@ TEST(PlanCodingTest, HostileBodiesAreRejectedOrDecodeToAPathOnTheMap) {
       continue;
     }
     ASSERT_TRUE(kGrid.contains(out.actorPosition));
-    if (!out.path.empty()) ASSERT_EQ(out.path.front(), out.actorPosition);
+    if (!out.path.empty()) {
+      ASSERT_EQ(out.path.front(), out.actorPosition);
+    }
     for (std::size_t i = 0; i < out.path.size(); ++i) {
       ASSERT_TRUE(kGrid.contains(out.path[i]));
-      if (i > 0) ASSERT_EQ(std::abs(out.path[i].row - out.path[i - 1].row) + std::abs(out.path[i].col - out.path[i - 1].col), 1);
+      if (i > 0) {
+        ASSERT_EQ(std::abs(out.path[i].row - out.path[i - 1].row) + std::abs(out.path[i].col - out.path[i - 1].col), 1);
+      }
     }
-    if (out.ackedStep) ASSERT_LT(*out.ackedStep, frame.step);
+    if (out.ackedStep) {
+      ASSERT_LT(*out.ackedStep, frame.step);
+    }
   }
   EXPECT_GT(rejected, 10000);
   PlanPacket out;
