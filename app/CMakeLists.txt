@@ -4,6 +4,7 @@ add_library(mapcomm_app
   src/Allocator.cpp
   src/DecoderChoice.cpp
   src/Log.cpp
+  src/Progress.cpp
   src/RunOptions.cpp
   src/StopSignal.cpp
 )

@@ -1,18 +1,28 @@
 // Speed and memory of the estimation and planning core.
 //   build/bin/mapcomm-bench-core --benchmark_filter=Mars    Scenario 1 (256 x 256), AS
 //   build/bin/mapcomm-bench-core --benchmark_filter=Map1024 the same kind of run on 1024 x 1024
+//   build/bin/mapcomm-bench-core --benchmark_filter=Map4096 on 4096 x 4096, first 1500 steps
+//   build/bin/mapcomm-bench-core --benchmark_filter=DecoderHorizon  scenarios/timing, T^S 15..2000
 //   build/bin/mapcomm-bench-core --benchmark_filter=Dense   the dense reference against the
 //                                                           fast decoder on the same work
 // Run one filter per process: peak_rss_mb is the process's peak (getrusage).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <time.h>
+
+#include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 
 #include "DenseKalman.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/Abstraction.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/core/IncrementalPlanner.hpp"
+#include "mapcomm/io/Fnv1a.hpp"
+#include "mapcomm/io/MapImage.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 using namespace mapcomm;
@@ -39,38 +49,256 @@ void report(benchmark::State& state, const InProcessResult& r) {
   state.counters["peak_rss_mb"] = peakRssMb();
 }
 
+// This thread's CPU time, ms: per-step figures that preemption on a loaded machine does not
+// inflate (the steps' own figures, decoder_p99_ms etc., are wall-clock, as in steps.csv).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+// The Actor's decoder with the CPU time of every call counted.
+class CpuTimedDecoder : public MapDecoder {
+ public:
+  explicit CpuTimedDecoder(std::unique_ptr<MapDecoder> inner) : inner_(std::move(inner)) {}
+  void addDirect(int cell, double value, double variance, int count) override {
+    const double t = threadCpuMs();
+    inner_->addDirect(cell, value, variance, count);
+    pendingMs += threadCpuMs() - t;
+  }
+  void addAverage(const std::vector<int>& cells, double value, double variance) override {
+    const double t = threadCpuMs();
+    inner_->addAverage(cells, value, variance);
+    pendingMs += threadCpuMs() - t;
+  }
+  const std::vector<int>& update() override {
+    const double t = threadCpuMs();
+    const std::vector<int>& changed = inner_->update();
+    lastUpdateMs = threadCpuMs() - t;
+    pendingMs += lastUpdateMs;
+    return changed;
+  }
+  double projectedMeanAt(int cell) const override { return inner_->projectedMeanAt(cell); }
+  int cellCount() const override { return inner_->cellCount(); }
+  double pendingMs = 0.0, lastUpdateMs = 0.0;
+
+ private:
+  std::unique_ptr<MapDecoder> inner_;
+};
+
+// runInProcess's loop (AS) with CPU times per step: the decoder's calls, the Sensor's respond()
+// (the encoder) and the Actor's endStep() less its decoder update (the planner).
+struct CpuTimedRun {
+  InProcessResult result;
+  Percentiles decoder, encoder, planner;
+  double firstPlanMs = 0.0;
+};
+CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook) {
+  CpuTimedDecoder* timed = nullptr;
+  const DecoderFactory factory = [&timed](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
+    auto decoder = std::make_unique<CpuTimedDecoder>(std::make_unique<MapEstimator>(grid, prior));
+    timed = decoder.get();
+    return decoder;
+  };
+  CpuTimedRun run;
+  double t = threadCpuMs();
+  ActorAgent actor(scenario, map, &codebook, Framework::AbstractionSelection, 1, factory);
+  run.firstPlanMs = threadCpuMs() - t;
+  SensorAgent sensor(scenario, map, codebook, Framework::AbstractionSelection, 1);
+  std::vector<double> decoderMs, encoderMs, plannerMs;
+  while (!actor.done()) {
+    const PlanPacket plan = actor.beginStep();
+    double encoder = 0.0, wallEncoder = 0.0;
+    if (plan.step < static_cast<std::uint32_t>(sensor.horizon())) {
+      t = threadCpuMs();
+      const AbstractionPacket packet = sensor.respond(plan);
+      encoder = threadCpuMs() - t;
+      wallEncoder = sensor.lastEncoderMs();
+      if (actor.applyAbstraction(packet)) throw std::logic_error("abstraction rejected");
+    }
+    t = threadCpuMs();
+    StepRecord record = actor.endStep();
+    const double endStep = threadCpuMs() - t;
+    record.encoderMs = wallEncoder;
+    run.result.steps.push_back(record);
+    decoderMs.push_back(timed->pendingMs);
+    plannerMs.push_back(endStep - timed->lastUpdateMs);
+    if (record.informed) encoderMs.push_back(encoder);  // as the summary: steps with an abstraction
+    timed->pendingMs = 0.0;
+  }
+  run.result.summary = summarise(run.result.steps, "as", 1, actor.reachedGoal(), actor.accumulatedCost());
+  run.result.firstPlanMs = actor.firstPlanMs();
+  run.decoder = percentiles(decoderMs);
+  run.encoder = percentiles(encoderMs);
+  run.planner = percentiles(plannerMs);
+  return run;
+}
+
+void reportCpu(benchmark::State& state, const CpuTimedRun& run) {
+  state.counters["cpu_decoder_p50_ms"] = run.decoder.p50;
+  state.counters["cpu_decoder_p99_ms"] = run.decoder.p99;
+  state.counters["cpu_encoder_p50_ms"] = run.encoder.p50;
+  state.counters["cpu_encoder_p99_ms"] = run.encoder.p99;
+  state.counters["cpu_planner_p50_ms"] = run.planner.p50;
+  state.counters["cpu_planner_p99_ms"] = run.planner.p99;
+  state.counters["cpu_first_plan_ms"] = run.firstPlanMs;
+}
+
 void MarsScenarioAS(benchmark::State& state) {
   const io::LoadedScenario loaded = io::loadScenario(kMars);
-  InProcessResult result;
-  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
-  report(state, result);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(loaded.scenario, loaded.map, loaded.codebook);
+  report(state, run.result);
+  reportCpu(state, run);
 }
 BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The Mars map scaled 4x (each cell becomes 4 x 4 cells), positions and lawnmower scaled with
-// it, the windows and T^S kept: a 1024 x 1024 run of the same kind, four times as long.
+// The Mars map scaled k times (each cell becomes k x k cells), positions and lawnmower lanes
+// scaled with it, the windows and T^S kept, written as a 16-bit PNG and loaded like any scenario
+// (the load, hash included, is timed). maxSteps 0: the scenario's default for the map.
+struct ScaledMars {
+  io::LoadedScenario loaded;
+  double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
+  double hashMs = 0.0;  // the hash of the map's values alone
+};
+ScaledMars loadScaledMars(int k, int maxSteps) {
+  const io::LoadedScenario mars = io::loadScenario(kMars);
+  const GridShape small = mars.map.shape();
+  const GridShape big{small.rows * k, small.cols * k};
+  const std::string png = (std::filesystem::temp_directory_path() /
+                           ("mapcomm-bench-mars-x" + std::to_string(k) + "-" + std::to_string(::getpid()) + ".png"))
+                              .string();
+  {
+    std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
+    for (int r = 0; r < big.rows; ++r)
+      for (int c = 0; c < big.cols; ++c) values[static_cast<std::size_t>(r) * big.cols + c] = mars.map.at(Cell{r / k, c / k});
+    io::saveMapImage(png, GridMap(big, std::move(values)));
+  }
+  const Scenario& s = mars.scenario;
+  auto pair = [k](const std::string& key, Cell c) {
+    return key + "=[" + std::to_string(c.row * k) + ", " + std::to_string(c.col * k) + "]";
+  };
+  const std::vector<std::string> overrides = {
+      "map.file=" + png,
+      pair("actor.start", s.actor.start),
+      pair("actor.goal", s.actor.goal),
+      pair("sensor.start", s.sensor.start),
+      "sensor.path.lane_length=" + std::to_string(s.sensor.path.laneLength * k),
+      "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
+      "actor.max_steps=" + std::to_string(maxSteps),
+  };
+  ScaledMars out;
+  auto start = std::chrono::steady_clock::now();
+  out.loaded = io::loadScenario(kMars, overrides);
+  out.loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove(png);
+  start = std::chrono::steady_clock::now();
+  io::Fnv1a hash;
+  hash.add(out.loaded.map.values().data(), out.loaded.map.values().size() * sizeof(double));
+  benchmark::DoNotOptimize(hash.value);
+  out.hashMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProcessResult& r) {
+  report(state, r);
+  const double cells = mars.loaded.map.shape().cellCount();
+  state.counters["cells"] = cells;
+  state.counters["first_plan_ms"] = r.firstPlanMs;
+  state.counters["map_load_ms"] = mars.loadMs;
+  state.counters["map_hash_ms"] = mars.hashMs;
+  state.counters["peak_rss_bytes_per_cell"] = peakRssMb() * 1024.0 * 1024.0 / cells;
+  state.counters["decoder_bytes_per_cell"] = MapEstimator::bytesPerCell();
+  state.counters["planner_bytes_per_cell"] = IncrementalPlanner::bytesPerCell();
+}
+
+// 1024 x 1024 (k = 4), the whole run.
 void Map1024AS(benchmark::State& state) {
-  io::LoadedScenario loaded = io::loadScenario(kMars);
-  const GridShape small = loaded.map.shape();
-  const GridShape big{small.rows * 4, small.cols * 4};
-  std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
-  for (int r = 0; r < big.rows; ++r)
-    for (int c = 0; c < big.cols; ++c) values[static_cast<std::size_t>(r * big.cols + c)] = loaded.map.at(Cell{r / 4, c / 4});
-  const GridMap map(big, std::move(values));
-  Scenario s = loaded.scenario;
-  auto scale = [](Cell c) { return Cell{c.row * 4, c.col * 4}; };
-  s.actor.start = scale(s.actor.start);
-  s.actor.goal = scale(s.actor.goal);
-  s.sensor.start = scale(s.sensor.start);
-  s.sensor.path.laneLength *= 4;
-  s.sensor.path.laneSpacing *= 4;
-  s.actor.maxSteps = 0;
-  validateScenario(s, map, loaded.codebook);
-  InProcessResult result;
-  for (auto _ : state) result = runInProcess(s, map, loaded.codebook, Framework::AbstractionSelection, 1);
-  report(state, result);
+  const ScaledMars mars = loadScaledMars(4, 0);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
+  reportScaled(state, mars, run.result);
+  reportCpu(state, run);
 }
 BENCHMARK(Map1024AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// 4096 x 4096 (k = 16), the first 1500 Actor steps.
+void Map4096AS(benchmark::State& state) {
+  const ScaledMars mars = loadScaledMars(16, 1500);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
+  reportScaled(state, mars, run.result);
+  reportCpu(state, run);
+}
+BENCHMARK(Map4096AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
+// the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its
+// lawnmower leaves the map at step 358; see DecoderLongHistory.)
+void DecoderHorizon(benchmark::State& state) {
+  const io::LoadedScenario loaded = io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
+                                                     {"sensor.horizon=" + std::to_string(state.range(0))});
+  InProcessResult result;
+  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  double sum = 0.0;
+  for (const StepRecord& step : result.steps) sum += step.decoderMs;
+  state.counters["horizon"] = static_cast<double>(state.range(0));
+  state.counters["steps"] = result.summary.steps;
+  state.counters["messages"] = result.summary.messages;
+  state.counters["decoder_mean_ms"] = result.steps.empty() ? 0.0 : sum / static_cast<double>(result.steps.size());
+  state.counters["decoder_p50_ms"] = result.summary.decoderMs.p50;
+  state.counters["decoder_p99_ms"] = result.summary.decoderMs.p99;
+}
+BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The decoder over a long history: the Actor's decoder fed as in scenarios/timing (the 7 x 7
+// codebook, the Sensor's lawnmower with 30-cell lanes 7 apart, V^S = 1e-9 plus quantisation, the
+// Actor's 5 x 5 window 1e-9, trailing the Sensor by 40 steps over the cells it sensed), for
+// range(0) steps of abstractions, on a 512 x 512 map so that the lawnmower stays on it. The
+// timing scenario itself ends (the Actor reaches its goal) after ~230 steps. Per step: the
+// Actor's readings, the abstraction, update(). Mean, p99 and the mean of the last 100 steps.
+void DecoderLongHistory(benchmark::State& state) {
+  const int steps = static_cast<int>(state.range(0));
+  const GridShape grid{512, 512};
+  const Codebook book = Codebook::load(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/templates/sensor7x7-10.txt");
+  LawnmowerPath lanes;
+  lanes.laneDirection = "west";
+  lanes.shiftDirection = "south";
+  lanes.laneLength = 30;
+  lanes.laneSpacing = 7;
+  const std::vector<Cell> sensor = lawnmowerPositions(Cell{8, 400}, lanes, steps);
+  auto truth = [&](int j) { return 0.5 + 0.4 * std::sin(0.21 * (j / grid.cols)) * std::cos(0.17 * (j % grid.cols)); };
+  const double sensorVariance = 1e-9 + 1.0 / (4095.0 * 4095.0 * 12.0), actorVariance = 1e-9;
+  std::vector<double> ms;
+  for (auto _ : state) {
+    MapEstimator decoder(grid, 0.2);
+    ms.clear();
+    for (int t = 0; t < steps; ++t) {
+      const auto start = std::chrono::steady_clock::now();
+      const Cell actor = sensor[static_cast<std::size_t>(std::max(0, t - 40))];
+      for (int j : windowCells(grid, WindowShape{5, 5}, actor)) decoder.addDirect(j, truth(j), actorVariance);
+      const int theta = static_cast<int>((t * 7 + t / 5) % book.size());
+      for (const AbstractionRow& row : abstractionRows(grid, book, theta, sensor[static_cast<std::size_t>(t)])) {
+        double mean = 0.0;
+        for (int j : row.cells) mean += truth(j) / static_cast<double>(row.cells.size());
+        decoder.addAverage(row.cells, mean, sensorVariance);
+      }
+      benchmark::DoNotOptimize(decoder.update().size());
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    state.counters["averages"] = decoder.averageCount();
+  }
+  double sum = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    sum += ms[i];
+    if (i + 100 >= ms.size()) last += ms[i];
+  }
+  state.counters["steps"] = steps;
+  state.counters["decoder_mean_ms"] = sum / static_cast<double>(ms.size());
+  state.counters["decoder_last100_mean_ms"] = last / static_cast<double>(std::min<std::size_t>(100, ms.size()));
+  state.counters["decoder_p99_ms"] = percentiles(ms).p99;
+}
+BENCHMARK(DecoderLongHistory)->Arg(15)->Arg(150)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The same sequence of readings into the dense Kalman reference and the fast decoder: the
 // Actor's 11 x 11 window along a row, the Sensor's AS-like abstractions (a mix of the 16
@@ -101,10 +329,10 @@ void DenseVersusFast(benchmark::State& state) {
       start = std::chrono::steady_clock::now();
       if (runFast)
         for (const auto& [cells, v] : readings) fast.addAverage(cells, v, 1e-3);
-      const std::vector<double>& mean = fast.mean();
+      if (runFast) fast.update();
       fastSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (t + 1 == steps && runDense && runFast)
-        for (int j = 0; j < grid.cellCount(); ++j) maxDifference = std::max(maxDifference, std::abs(mean[static_cast<std::size_t>(j)] - dense.mean()[j]));
+        for (int j = 0; j < grid.cellCount(); ++j) maxDifference = std::max(maxDifference, std::abs(fast.mean(j) - dense.mean()[j]));
     }
   }
   state.counters["cells"] = grid.cellCount();

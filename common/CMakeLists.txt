@@ -5,7 +5,9 @@ add_library(mapcomm_core
   core/src/BitPacking.cpp
   core/src/Codebook.cpp
   core/src/Encoder.cpp
+  core/src/EnvelopeLdlt.cpp
   core/src/GridMap.cpp
+  core/src/IncrementalPlanner.cpp
   core/src/InProcessRun.cpp
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp
@@ -23,6 +25,7 @@ target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 # Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
 add_library(mapcomm_io
   io/src/MapImage.cpp
+  io/src/MemoryLimit.cpp
   io/src/Results.cpp
   io/src/RunPicture.cpp
   io/src/RunReport.cpp

@@ -58,12 +58,10 @@ void checkAgainstDense(const Case& tc, std::uint64_t seed) {
       --averages;
     }
     if ((directs + averages) % 7 == 0) {  // interleave solves with updates, as the decoder does
-      const std::vector<double>& mean = fast.mean();
-      for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(mean[static_cast<std::size_t>(j)], dense.mean()[j], 1e-9) << "cell " << j;
+      for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
     }
   }
-  const std::vector<double>& mean = fast.mean();
-  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(mean[static_cast<std::size_t>(j)], dense.mean()[j], 1e-9) << "cell " << j;
+  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
   // Variances of touched cells, and a covariance block mixing touched and untouched cells.
   std::vector<int> touched;
   for (int j = 0; j < grid.cellCount(); ++j)
@@ -104,9 +102,8 @@ TEST(DecoderTest, UntouchedCellsKeepThePrior) {
   MapEstimator fast(GridShape{16, 16}, 0.3);
   fast.addAverage({0, 1, 2, 17}, 0.9, 1e-3);
   fast.addDirect(5, 0.1, 1e-3);
-  const std::vector<double>& mean = fast.mean();
-  EXPECT_DOUBLE_EQ(mean[200], 0.3);
-  EXPECT_NE(mean[0], 0.3);
+  EXPECT_DOUBLE_EQ(fast.mean(200), 0.3);
+  EXPECT_NE(fast.mean(0), 0.3);
   EXPECT_EQ(fast.touchedCellCount(), 5);
   EXPECT_DOUBLE_EQ(fast.covarianceBlock({200})(0, 0), 1.0);
 }
@@ -114,8 +111,40 @@ TEST(DecoderTest, UntouchedCellsKeepThePrior) {
 TEST(DecoderTest, ProjectionClampsOutputButNotTheCarriedMean) {
   MapEstimator fast(GridShape{4, 4}, 0.5);
   fast.addDirect(3, 1.4, 1e-6);
-  EXPECT_GT(fast.mean()[3], 1.0);
+  EXPECT_GT(fast.mean(3), 1.0);
   EXPECT_DOUBLE_EQ(fast.projectedMean()[3], 1.0);
+  fast.update();
+  EXPECT_DOUBLE_EQ(fast.projectedMeanAt(3), 1.0);
+}
+
+TEST(DecoderTest, UpdateReportsExactlyTheCellsWhoseProjectedMeanChanged) {
+  const GridShape grid{12, 12};
+  MapEstimator fast(grid, 0.2);
+  std::vector<double> before(static_cast<std::size_t>(grid.cellCount()), 0.2);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> value(-0.3, 1.3);
+  for (int round = 0; round < 12; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    if (round % 3 != 2) {  // every third round: no readings, nothing may change
+      fast.addAverage(randomCells(rng, grid, 6), value(rng), 1e-3);
+      fast.addDirect(static_cast<int>(rng() % 144), value(rng), 1e-2);
+    }
+    const std::vector<int> changed = fast.update();
+    std::set<int> expected;
+    for (int j = 0; j < grid.cellCount(); ++j) {
+      const double now = fast.projectedMeanAt(j);
+      EXPECT_GE(now, 0.0);
+      EXPECT_LE(now, 1.0);
+      EXPECT_EQ(now, std::min(1.0, std::max(0.0, fast.mean(j))));
+      if (now != before[static_cast<std::size_t>(j)]) expected.insert(j);
+      before[static_cast<std::size_t>(j)] = now;
+    }
+    EXPECT_EQ(std::set<int>(changed.begin(), changed.end()), expected);
+    EXPECT_EQ(std::set<int>(changed.begin(), changed.end()).size(), changed.size());  // each once
+    if (round % 3 == 2) {
+      EXPECT_TRUE(changed.empty());
+    }
+  }
 }
 
 TEST(DecoderTest, RejectsNonPositiveVariance) {

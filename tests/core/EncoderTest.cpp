@@ -59,6 +59,10 @@ double bruteForceCost(const World& w, const std::vector<double>& weights, int th
   return cost;
 }
 
+CellWeight lookup(const std::vector<double>& weights) {
+  return [&weights](int cell) { return weights[static_cast<std::size_t>(cell)]; };
+}
+
 TEST(EncoderTest, CostsEqualBruteForceForEveryTemplate) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(testing::seedMessage(seed));
@@ -66,9 +70,9 @@ TEST(EncoderTest, CostsEqualBruteForceForEveryTemplate) {
     World w = makeWorld(seed, centre);
     std::vector<int> path;
     for (int c = 0; c < 40; ++c) path.push_back(w.map.shape().index(Cell{25, c}));
-    const std::vector<double> weights = pathWeights(w.map.shape(), path, 8.0);
+    const std::vector<double> weights = pathWeightsDirect(w.map.shape(), path, 8.0);
     const double variance = 1e-4, lambda = 0.02;
-    const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, weights, w.book, centre, variance, lambda);
+    const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, lookup(weights), w.book, centre, variance, lambda);
     ASSERT_EQ(choice.costs.size(), 16u);
     int best = 0;
     for (int t = 0; t < 16; ++t) {
@@ -84,7 +88,7 @@ TEST(EncoderTest, PicksFullResolutionWhenLambdaIsZeroAndWeightsArePositive) {
   const Cell centre{20, 20};
   World w = makeWorld(3, centre);
   const std::vector<double> weights(1600, 1.0);
-  const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, weights, w.book, centre, 1e-6, 0.0);
+  const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, lookup(weights), w.book, centre, 1e-6, 0.0);
   EXPECT_EQ(choice.theta, w.book.fullResolutionIndex());
 }
 
@@ -92,7 +96,7 @@ TEST(EncoderTest, PicksTheCheapestTemplateWhenAllWeightsAreZero) {
   const Cell centre{20, 20};
   World w = makeWorld(4, centre);
   const std::vector<double> weights(1600, 0.0);
-  const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, weights, w.book, centre, 1e-4, 0.02);
+  const EncoderChoice choice = selectAbstraction(w.mirror, w.sensed, lookup(weights), w.book, centre, 1e-4, 0.02);
   int cheapest = 0;
   for (int t = 0; t < w.book.size(); ++t)
     if (w.book.at(t).compressedCellCount() < w.book.at(cheapest).compressedCellCount()) cheapest = t;

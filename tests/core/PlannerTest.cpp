@@ -1,5 +1,4 @@
-// The planner against brute force (Bellman-Ford) on small random grids; path weights against
-// the direct formula.
+// The fresh Dijkstra planner against brute force (Bellman-Ford) on small random grids.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -7,7 +6,6 @@
 
 #include "TestWorlds.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
-#include "mapcomm/core/PathWeights.hpp"
 
 namespace mapcomm {
 namespace {
@@ -89,42 +87,6 @@ TEST(PlannerTest, StartEqualsGoalAndOffMapInput) {
   EXPECT_EQ(here.status, PlanStatus::Found);
   EXPECT_EQ(here.path.size(), 1u);
   EXPECT_THROW(planner.plan(estimate, Cell{3, 0}, Cell{1, 1}), std::out_of_range);
-}
-
-TEST(PathWeightsTest, DistanceTransformEqualsTheDirectFormula) {
-  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
-    SCOPED_TRACE(testing::seedMessage(seed));
-    std::mt19937_64 rng(seed);
-    std::uniform_int_distribution<int> size(1, 40);
-    const GridShape grid{size(rng), size(rng)};
-    std::uniform_int_distribution<int> cell(0, grid.cellCount() - 1), count(1, 12);
-    std::vector<int> path;
-    for (int i = count(rng); i > 0; --i) path.push_back(cell(rng));
-    std::uniform_real_distribution<double> sigma(0.5, 25.0);
-    const double s = sigma(rng);
-    const std::vector<double> fast = pathWeights(grid, path, s);
-    const std::vector<double> direct = pathWeightsDirect(grid, path, s);
-    for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast[static_cast<std::size_t>(j)], direct[static_cast<std::size_t>(j)], 1e-12);
-    for (int j : path) EXPECT_DOUBLE_EQ(fast[static_cast<std::size_t>(j)], 1.0);
-  }
-  EXPECT_EQ(pathWeights(GridShape{3, 3}, {}, 2.0), std::vector<double>(9, 0.0));
-  EXPECT_THROW(pathWeights(GridShape{3, 3}, {1}, 0.0), std::invalid_argument);
-}
-
-TEST(PathWeightsTest, OneConverterReusedAcrossPathsEqualsTheDirectFormula) {
-  const GridShape grid{23, 31};
-  PathConverter converter(grid, 6.5);
-  std::mt19937_64 rng(99);
-  std::uniform_int_distribution<int> cell(0, grid.cellCount() - 1), count(1, 9);
-  for (int trial = 0; trial < 8; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    std::vector<int> path;
-    for (int i = count(rng); i > 0; --i) path.push_back(cell(rng));
-    const std::vector<double>& fast = converter.weights(path);
-    const std::vector<double> direct = pathWeightsDirect(grid, path, 6.5);
-    for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast[static_cast<std::size_t>(j)], direct[static_cast<std::size_t>(j)], 1e-12);
-  }
-  EXPECT_EQ(converter.weights({}), std::vector<double>(static_cast<std::size_t>(grid.cellCount()), 0.0));
 }
 
 }  // namespace

@@ -138,7 +138,7 @@ std::vector<int> parseHorizons(const std::string& text) {
   return horizons;
 }
 
-// Forwards to a decoder and reports, after each projectedMean, the time spent in the decoder
+// Forwards to a decoder and reports, after each update(), the time spent in the decoder
 // since the previous one (a step's decoder time) as "step <ms>\n" on a pipe.
 class ReportingDecoder : public MapDecoder {
  public:
@@ -153,17 +153,19 @@ class ReportingDecoder : public MapDecoder {
     inner_->addAverage(cells, value, variance);
     pendingMs_ += msSince(t);
   }
-  std::vector<double> projectedMean() override {
+  const std::vector<int>& update() override {
     const auto t = Clock::now();
-    std::vector<double> x = inner_->projectedMean();
+    const std::vector<int>& changed = inner_->update();
     pendingMs_ += msSince(t);
     char line[64];
     const int n = std::snprintf(line, sizeof line, "step %.6f\n", pendingMs_);
     if (n > 0 && ::write(fd_, line, static_cast<std::size_t>(n)) < 0) {
     }  // the parent may be gone; nothing to do
     pendingMs_ = 0.0;
-    return x;
+    return changed;
   }
+  double projectedMeanAt(int cell) const override { return inner_->projectedMeanAt(cell); }
+  int cellCount() const override { return inner_->cellCount(); }
 
  private:
   std::unique_ptr<MapDecoder> inner_;

@@ -1,11 +1,13 @@
 // mapcomm-simulate: the frameworks' step loop in one process (no DDS), the same agents and
 // packets as the two-process run; for batch experiments and as the reference in tests.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/Progress.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
@@ -31,8 +33,18 @@ int main(int argc, char** argv) {
     if (seed < 0 || seed > 4294967295LL) throw std::invalid_argument("--seed must be in 0..4294967295");
     const Framework f = parseFramework(framework);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
-    InProcessResult result =
-        runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, static_cast<std::uint64_t>(seed), app::decoderFactoryFor(loaded.scenario));
+    InProcessResult result;
+    {
+      app::Progress progress;  // on a terminal only
+      long long bits = 0;
+      const StepObserver observer = [&](ActorAgent& actor, const PlanPacket&, const StepRecord& step) {
+        bits += step.bits;
+        const Cell at = actor.position(), goal = actor.goal();
+        progress.update(step.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bits);
+      };
+      result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, static_cast<std::uint64_t>(seed),
+                            app::decoderFactoryFor(loaded.scenario), observer);
+    }
     for (StepRecord& step : result.steps) {
       if (!step.informed) continue;
       msg::Abstraction sample;

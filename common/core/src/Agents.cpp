@@ -44,7 +44,7 @@ ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Cod
       framework_(framework),
       quantizer_(scenario.bits.value),
       decoder_(decoderFactory(truth.shape(), scenario.priorMean)),
-      planner_(truth.shape(), scenario.planner),
+      planner_(truth.shape(), scenario.planner, std::min(1.0, std::max(0.0, scenario.priorMean))),
       noise_(streamSeed(seed, kActorNoiseStream)),
       targetWalk_(streamSeed(seed, kTargetStream)),
       maxSteps_(scenario.maxSteps(truth.shape())),
@@ -55,8 +55,9 @@ ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Cod
   if (framework != Framework::Uninformed && codebook == nullptr)
     throw std::invalid_argument("the AS and FI frameworks need a codebook");
   // pi*_{-1}: the plan on the prior, before any measurement.
-  const std::vector<double> prior(static_cast<std::size_t>(truth.shape().cellCount()), scenario.priorMean);
-  plan_ = planner_.plan(prior, position_, goal_).path;
+  const auto start = Clock::now();
+  plan_ = planner_.plan(position_, goal_).path;
+  firstPlanMs_ = millisecondsSince(start);
   if (position_ == goal_) {
     done_ = true;
     reachedGoal_ = true;
@@ -154,11 +155,12 @@ PlanPacket ActorAgent::finishedPacket() const {
 StepRecord ActorAgent::endStep() {
   const GridShape& grid = truth_.shape();
   auto start = Clock::now();
-  const std::vector<double> estimate = decoder_->projectedMean();
+  const std::vector<int>& changed = decoder_->update();
   current_.decoderMs += millisecondsSince(start);
 
   start = Clock::now();
-  const PlanResult result = planner_.plan(estimate, position_, goal_);
+  for (int cell : changed) planner_.setEstimate(cell, decoder_->projectedMeanAt(cell));
+  const PlanResult result = planner_.plan(position_, goal_);
   current_.plannerMs = millisecondsSince(start);
   if (result.status == PlanStatus::Found && result.path.size() > 1) {
     position_ = grid.cellAt(result.path[1]);
@@ -260,10 +262,11 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
     std::vector<int> path;
     path.reserve(plan.path.size());
     for (const Cell& c : plan.path) path.push_back(grid.index(c));
-    const std::vector<double>& weights = pathConverter_.weights(path);
+    pathConverter_.setPath(path);
+    const auto weight = [this](int cell) { return pathConverter_.weight(cell); };
     const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
     EncoderChoice choice =
-        selectAbstraction(mirror_, sensed_, weights, codebook_, here, variance, scenario_.encoder.lambdaPerCell);
+        selectAbstraction(mirror_, sensed_, weight, codebook_, here, variance, scenario_.encoder.lambdaPerCell);
     theta = choice.theta;
     if (framework_ == Framework::WireAware) {
       // The next exchange comes before the horizon T^S (the Actor says farewell at T^S).

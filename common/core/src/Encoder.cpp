@@ -21,18 +21,18 @@ namespace {
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 }  // namespace
 
-EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, const std::vector<double>& weights,
+EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, const CellWeight& weight,
                                 const Codebook& codebook, const Cell& centre, double variance, double lambdaPerCell) {
   const GridShape& grid = mirror.grid();
-  const std::vector<double>& mean = mirror.mean();
+  auto mean = [&mirror](int j) { return mirror.mean(j); };
 
   // Residual term of J without a new abstraction, over every sensed cell.
-  auto cellTerm = [&](int j, double estimate) {
-    const double r = weights[static_cast<std::size_t>(j)] * (sensed.values[static_cast<std::size_t>(j)] - clamp01(estimate));
+  auto cellTerm = [&](int j, double w, double estimate) {
+    const double r = w * (sensed.values[static_cast<std::size_t>(j)] - clamp01(estimate));
     return r * r;
   };
   double baseCost = 0.0;
-  for (int j : sensed.cells) baseCost += cellTerm(j, mean[static_cast<std::size_t>(j)]);
+  for (int j : sensed.cells) baseCost += cellTerm(j, weight(j), mean(j));
 
   // Sigma restricted to the window, shared by every template (templates only combine window cells).
   const std::vector<int> cellsInWindow = windowCells(grid, codebook.window(), centre);
@@ -64,7 +64,7 @@ EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, c
         groupRows.row(i) += sigma.row(c);
         const int cell = cellsInWindow[static_cast<std::size_t>(c)];
         tilde += sensed.values[static_cast<std::size_t>(cell)];
-        hat += mean[static_cast<std::size_t>(cell)];
+        hat += mean(cell);
       }
       groupRows.row(i) /= static_cast<double>(g.size());
       innovation[i] = (tilde - hat) / static_cast<double>(g.size());
@@ -93,11 +93,11 @@ EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, c
   for (std::size_t i = 0; i < change.cells.size(); ++i) {
     const int j = change.cells[i];
     if (!sensed.sensed[static_cast<std::size_t>(j)]) continue;
-    const double before = mean[static_cast<std::size_t>(j)];
-    const double baseTerm = cellTerm(j, before);
+    const double before = mean(j), w = weight(j);
+    const double baseTerm = cellTerm(j, w, before);
     for (int theta = 0; theta < templates; ++theta)
       choice.costs[static_cast<std::size_t>(theta)] +=
-          cellTerm(j, before + change.values(static_cast<Eigen::Index>(i), theta)) - baseTerm;
+          cellTerm(j, w, before + change.values(static_cast<Eigen::Index>(i), theta)) - baseTerm;
   }
   for (int theta = 0; theta < templates; ++theta) {
     double& cost = choice.costs[static_cast<std::size_t>(theta)];

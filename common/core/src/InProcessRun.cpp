@@ -11,6 +11,7 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
   std::unique_ptr<SensorAgent> sensor;
   if (framework != Framework::Uninformed) sensor = std::make_unique<SensorAgent>(scenario, truth, codebook, framework, seed);
   InProcessResult result;
+  result.firstPlanMs = actor.firstPlanMs();
   while (!actor.done()) {
     const PlanPacket plan = actor.beginStep();
     double encoderMs = 0.0;

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace mapcomm {
+namespace {
+double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
+}  // namespace
 
 DecoderFactory kalmanDecoderFactory() {
   return [](const GridShape& grid, double priorMean) -> std::unique_ptr<MapDecoder> {
@@ -12,45 +16,57 @@ DecoderFactory kalmanDecoderFactory() {
   };
 }
 
-MapEstimator::MapEstimator(GridShape grid, double priorMean)
-    : grid_(grid),
-      priorMean_(priorMean),
-      precision_(static_cast<std::size_t>(grid.cellCount()), 1.0),
-      information_(static_cast<std::size_t>(grid.cellCount()), priorMean),
-      mean_(static_cast<std::size_t>(grid.cellCount()), priorMean),
-      touchedFlag_(static_cast<std::size_t>(grid.cellCount()), 0),
-      supportSlot_(static_cast<std::size_t>(grid.cellCount()), -1) {}
-
-void MapEstimator::touch(int cell) {
-  if (!touchedFlag_[static_cast<std::size_t>(cell)]) {
-    touchedFlag_[static_cast<std::size_t>(cell)] = 1;
-    touched_.push_back(cell);
-  }
+std::vector<double> MapDecoder::projectedMean() {
+  update();
+  const int n = cellCount();
+  std::vector<double> estimate(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) estimate[static_cast<std::size_t>(j)] = projectedMeanAt(j);
+  return estimate;
 }
 
-double& MapEstimator::mEntry(int p, int q) {
-  if (p > q) std::swap(p, q);
-  return mUpper_[static_cast<std::size_t>(p)][q];
+MapEstimator::MapEstimator(GridShape grid, double priorMean)
+    : grid_(grid), priorMean_(priorMean), slotOf_(static_cast<std::size_t>(grid.cellCount()), -1) {}
+
+int MapEstimator::slotFor(int cell) {
+  int& slot = slotOf_[static_cast<std::size_t>(cell)];
+  if (slot < 0) {
+    slot = static_cast<int>(cellOfSlot_.size());
+    cellOfSlot_.push_back(cell);
+    precision_.push_back(1.0);
+    information_.push_back(priorMean_);
+    mean_.push_back(priorMean_);
+    reported_.push_back(clamp01(priorMean_));
+    reportStamp_.push_back(0);
+    columnsThrough_.emplace_back();
+  }
+  return slot;
+}
+
+void MapEstimator::markForReport(int slot) {
+  if (reportStamp_[static_cast<std::size_t>(slot)] == reportRound_) return;
+  reportStamp_[static_cast<std::size_t>(slot)] = reportRound_;
+  reportCandidates_.push_back(slot);
 }
 
 void MapEstimator::addDirect(int cell, double value, double variance, int count) {
   if (!(variance > 0.0)) throw std::invalid_argument("measurement variance must be positive");
   if (cell < 0 || cell >= grid_.cellCount()) throw std::out_of_range("cell index off the map");
   if (count <= 0) return;
-  const std::size_t j = static_cast<std::size_t>(cell);
+  const int slot = slotFor(cell);
+  const std::size_t j = static_cast<std::size_t>(slot);
   const double oldPrecision = precision_[j];
   const double newPrecision = oldPrecision + count / variance;
-  if (const std::vector<int>* cols = columnsOf(cell)) {
+  const std::vector<int>& cols = columnsThrough_[j];
+  if (!cols.empty()) {
     // M = C^-1 + U^T D^-1 U: every pair of averages through this cell sees 1/D_j change.
     const double change = 1.0 / newPrecision - 1.0 / oldPrecision;
-    for (std::size_t a = 0; a < cols->size(); ++a)
-      for (std::size_t b = a; b < cols->size(); ++b) mEntry((*cols)[a], (*cols)[b]) += change;
-    factorDirty_ = true;
+    for (std::size_t a = 0; a < cols.size(); ++a)
+      for (std::size_t b = a; b < cols.size(); ++b) m_.entry(cols[a], cols[b]) += change;
   }
   precision_[j] = newPrecision;
   information_[j] += count * value / variance;
-  touch(cell);
-  changedDirect_.push_back(cell);
+  changedDirect_.push_back(slot);
+  markForReport(slot);
   meanDirty_ = true;
 }
 
@@ -65,111 +81,125 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
     if (cell < 0 || cell >= grid_.cellCount()) throw std::out_of_range("cell index off the map");
   const double s = static_cast<double>(cells.size());
   const int q = static_cast<int>(columns_.size());
-  columns_.push_back(Column{cells, s * s * variance});
-  mUpper_.emplace_back();
+  Column column{{}, s * s * variance};
+  column.slots.reserve(cells.size());
+  // M's new row q couples to every earlier average sharing a cell; the earliest bounds its envelope.
+  int first = q;
+  for (int cell : cells) {
+    const int slot = slotOf_[static_cast<std::size_t>(cell)];
+    if (slot >= 0 && !columnsThrough_[static_cast<std::size_t>(slot)].empty())
+      first = std::min(first, columnsThrough_[static_cast<std::size_t>(slot)].front());
+  }
+  m_.appendRow(first);
   double diagonal = s * s * variance;
   for (int cell : cells) {
-    const std::size_t j = static_cast<std::size_t>(cell);
+    const int slot = slotFor(cell);
+    const std::size_t j = static_cast<std::size_t>(slot);
+    column.slots.push_back(slot);
     const double inverse = 1.0 / precision_[j];
     diagonal += inverse;
-    if (supportSlot_[j] < 0) {
-      supportSlot_[j] = static_cast<int>(supportCells_.size());
-      supportCells_.push_back(cell);
-      supportColumns_.emplace_back();
-    }
-    std::vector<int>& cols = supportColumns_[static_cast<std::size_t>(supportSlot_[j])];
-    for (int p : cols) mEntry(p, q) += inverse;
+    std::vector<int>& cols = columnsThrough_[j];
+    if (cols.empty()) supportSlots_.push_back(slot);
+    for (int p : cols) m_.entry(p, q) += inverse;
     cols.push_back(q);
     // eta += a o / V with a = (1/s) 1_S.
     information_[j] += value / (s * variance);
-    touch(cell);
   }
-  mEntry(q, q) += diagonal;
-  factorDirty_ = true;
+  columns_.push_back(std::move(column));
+  m_.entry(q, q) += diagonal;
   meanDirty_ = true;
-}
-
-void MapEstimator::factorise() {
-  if (!factorDirty_ && factor_.valid) return;
-  const int m = static_cast<int>(columns_.size());
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (int p = 0; p < m; ++p)
-    for (const auto& entry : mUpper_[static_cast<std::size_t>(p)]) triplets.emplace_back(entry.first, p, entry.second);
-  Eigen::SparseMatrix<double> matrix(m, m);
-  matrix.setFromTriplets(triplets.begin(), triplets.end());  // lower triangle (row >= col)
-  factor_.ldlt.compute(matrix);
-  if (factor_.ldlt.info() != Eigen::Success) throw std::runtime_error("decoder: factorisation of M failed");
-  factor_.valid = true;
-  factorDirty_ = false;
 }
 
 void MapEstimator::solve() {
   if (!meanDirty_) return;
-  for (int cell : changedDirect_) {
-    const std::size_t j = static_cast<std::size_t>(cell);
+  for (int slot : changedDirect_) {
+    const std::size_t j = static_cast<std::size_t>(slot);
     mean_[j] = information_[j] / precision_[j];
   }
   changedDirect_.clear();
   if (!columns_.empty()) {
-    factorise();
+    m_.factorise();
     // x = y - D^-1 U M^-1 U^T y, with y = D^-1 eta.
     Eigen::VectorXd z(static_cast<Eigen::Index>(columns_.size()));
     for (std::size_t p = 0; p < columns_.size(); ++p) {
       double sum = 0.0;
-      for (int cell : columns_[p].cells)
-        sum += information_[static_cast<std::size_t>(cell)] / precision_[static_cast<std::size_t>(cell)];
+      for (int slot : columns_[p].slots)
+        sum += information_[static_cast<std::size_t>(slot)] / precision_[static_cast<std::size_t>(slot)];
       z[static_cast<Eigen::Index>(p)] = sum;
     }
-    const Eigen::VectorXd w = factor_.ldlt.solve(z);
-    for (std::size_t slot = 0; slot < supportCells_.size(); ++slot) {
-      const std::size_t j = static_cast<std::size_t>(supportCells_[slot]);
+    m_.solveInPlace(z);
+    const Eigen::VectorXd& w = z;
+    for (int slot : supportSlots_) {
+      const std::size_t j = static_cast<std::size_t>(slot);
       double sum = 0.0;
-      for (int p : supportColumns_[slot]) sum += w[p];
+      for (int p : columnsThrough_[j]) sum += w[p];
       mean_[j] = (information_[j] - sum) / precision_[j];
+      markForReport(slot);
     }
   }
   meanDirty_ = false;
 }
 
-const std::vector<double>& MapEstimator::mean() {
+const std::vector<int>& MapEstimator::update() {
   solve();
-  return mean_;
+  changedCells_.clear();
+  for (int slot : reportCandidates_) {
+    const std::size_t j = static_cast<std::size_t>(slot);
+    const double projected = clamp01(mean_[j]);
+    if (projected != reported_[j]) {
+      reported_[j] = projected;
+      changedCells_.push_back(cellOfSlot_[j]);
+    }
+  }
+  reportCandidates_.clear();
+  ++reportRound_;
+  return changedCells_;
 }
 
-std::vector<double> MapEstimator::projectedMean() {
-  std::vector<double> projected = mean();
-  for (double& v : projected) v = std::min(1.0, std::max(0.0, v));
-  return projected;
+double MapEstimator::projectedMeanAt(int cell) const {
+  const int slot = slotOf_[static_cast<std::size_t>(cell)];
+  return slot < 0 ? clamp01(priorMean_) : reported_[static_cast<std::size_t>(slot)];
+}
+
+double MapEstimator::mean(int cell) {
+  solve();
+  const int slot = slotOf_[static_cast<std::size_t>(cell)];
+  return slot < 0 ? priorMean_ : mean_[static_cast<std::size_t>(slot)];
 }
 
 Eigen::MatrixXd MapEstimator::covarianceBlock(const std::vector<int>& cells) {
   const Eigen::Index n = static_cast<Eigen::Index>(cells.size());
   Eigen::MatrixXd block = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index a = 0; a < n; ++a) block(a, a) = 1.0 / precision_[static_cast<std::size_t>(cells[static_cast<std::size_t>(a)])];
+  std::vector<int> slots(cells.size());
+  for (Eigen::Index a = 0; a < n; ++a) {
+    slots[static_cast<std::size_t>(a)] = slotOf_[static_cast<std::size_t>(cells[static_cast<std::size_t>(a)])];
+    const int slot = slots[static_cast<std::size_t>(a)];
+    block(a, a) = slot < 0 ? 1.0 : 1.0 / precision_[static_cast<std::size_t>(slot)];
+  }
   // Columns of U touching the block, and F = U^T D^-1 E_cells restricted to them.
   std::vector<int> cols;
-  for (int cell : cells)
-    if (const std::vector<int>* c = columnsOf(cell)) cols.insert(cols.end(), c->begin(), c->end());
+  for (int slot : slots)
+    if (slot >= 0) cols.insert(cols.end(), columnsThrough_[static_cast<std::size_t>(slot)].begin(), columnsThrough_[static_cast<std::size_t>(slot)].end());
   if (cols.empty()) return block;
-  factorise();
+  m_.factorise();
   std::sort(cols.begin(), cols.end());
   cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
   const Eigen::Index k = static_cast<Eigen::Index>(cols.size());
   Eigen::MatrixXd f = Eigen::MatrixXd::Zero(k, n);
   for (Eigen::Index a = 0; a < n; ++a) {
-    const int cell = cells[static_cast<std::size_t>(a)];
-    const std::vector<int>* c = columnsOf(cell);
-    if (!c) continue;
-    for (int p : *c) {
+    const int slot = slots[static_cast<std::size_t>(a)];
+    if (slot < 0) continue;
+    for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) {
       const Eigen::Index row = std::lower_bound(cols.begin(), cols.end(), p) - cols.begin();
-      f(row, a) = 1.0 / precision_[static_cast<std::size_t>(cell)];
+      f(row, a) = 1.0 / precision_[static_cast<std::size_t>(slot)];
     }
   }
   // (M^-1)[cols, cols] from one solve per column.
   const Eigen::Index m = static_cast<Eigen::Index>(columns_.size());
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m, k);
   for (Eigen::Index i = 0; i < k; ++i) unit(cols[static_cast<std::size_t>(i)], i) = 1.0;
-  const Eigen::MatrixXd inverseColumns = factor_.ldlt.solve(unit);
+  m_.solveInPlace(unit);
+  const Eigen::MatrixXd& inverseColumns = unit;
   Eigen::MatrixXd inverseBlock(k, k);
   for (Eigen::Index i = 0; i < k; ++i) inverseBlock.row(i) = inverseColumns.row(cols[static_cast<std::size_t>(i)]);
   block.noalias() -= f.transpose() * (inverseBlock * f);
@@ -181,40 +211,53 @@ MapEstimator::SparseRows MapEstimator::covarianceTimes(const std::vector<int>& c
   SparseRows out;
   out.cells = cells;
   Eigen::MatrixXd scaled(static_cast<Eigen::Index>(cells.size()), rhs);  // D^-1 Delta on `cells`
-  for (std::size_t a = 0; a < cells.size(); ++a)
-    scaled.row(static_cast<Eigen::Index>(a)) = delta.row(static_cast<Eigen::Index>(a)) / precision_[static_cast<std::size_t>(cells[a])];
   bool any = false;
-  for (int cell : cells) any = any || columnsOf(cell) != nullptr;
+  for (std::size_t a = 0; a < cells.size(); ++a) {
+    const int slot = slotOf_[static_cast<std::size_t>(cells[a])];
+    const double precision = slot < 0 ? 1.0 : precision_[static_cast<std::size_t>(slot)];
+    scaled.row(static_cast<Eigen::Index>(a)) = delta.row(static_cast<Eigen::Index>(a)) / precision;
+    any = any || (slot >= 0 && !columnsThrough_[static_cast<std::size_t>(slot)].empty());
+  }
   if (!any) {
     out.values = std::move(scaled);
     return out;
   }
-  factorise();
+  m_.factorise();
   // T = U^T D^-1 Delta; W = M^-1 T; result = D^-1 Delta - D^-1 U W.
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(columns_.size()), rhs);
-  for (std::size_t a = 0; a < cells.size(); ++a)
-    if (const std::vector<int>* c = columnsOf(cells[a]))
-      for (int p : *c) t.row(p) += scaled.row(static_cast<Eigen::Index>(a));
-  const Eigen::MatrixXd w = factor_.ldlt.solve(t);
-  // Rows: `cells` first, then the remaining support cells.
-  std::vector<Eigen::Index> rowOfSlot(supportCells_.size(), -1);
   for (std::size_t a = 0; a < cells.size(); ++a) {
-    const int slot = supportSlot_[static_cast<std::size_t>(cells[a])];
-    if (slot >= 0) rowOfSlot[static_cast<std::size_t>(slot)] = static_cast<Eigen::Index>(a);
+    const int slot = slotOf_[static_cast<std::size_t>(cells[a])];
+    if (slot < 0) continue;
+    for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) t.row(p) += scaled.row(static_cast<Eigen::Index>(a));
   }
+  m_.solveInPlace(t);
+  const Eigen::MatrixXd& w = t;
+  // Rows: `cells` first, then the remaining support cells.
+  std::unordered_map<int, Eigen::Index> rowOfSlot;
+  rowOfSlot.reserve(cells.size());
+  for (std::size_t a = 0; a < cells.size(); ++a) {
+    const int slot = slotOf_[static_cast<std::size_t>(cells[a])];
+    if (slot >= 0) rowOfSlot.emplace(slot, static_cast<Eigen::Index>(a));
+  }
+  std::vector<Eigen::Index> rowOfSupport(supportSlots_.size());
   Eigen::Index rows = static_cast<Eigen::Index>(cells.size());
-  for (std::size_t slot = 0; slot < supportCells_.size(); ++slot)
-    if (rowOfSlot[slot] < 0) {
-      rowOfSlot[slot] = rows++;
-      out.cells.push_back(supportCells_[slot]);
+  for (std::size_t i = 0; i < supportSlots_.size(); ++i) {
+    const auto found = rowOfSlot.find(supportSlots_[i]);
+    if (found != rowOfSlot.end()) {
+      rowOfSupport[i] = found->second;
+    } else {
+      rowOfSupport[i] = rows++;
+      out.cells.push_back(cellOfSlot_[static_cast<std::size_t>(supportSlots_[i])]);
     }
+  }
   out.values.setZero(rows, rhs);
   out.values.topRows(static_cast<Eigen::Index>(cells.size())) = scaled;
   Eigen::VectorXd sum(rhs);
-  for (std::size_t slot = 0; slot < supportCells_.size(); ++slot) {
+  for (std::size_t i = 0; i < supportSlots_.size(); ++i) {
+    const std::size_t j = static_cast<std::size_t>(supportSlots_[i]);
     sum.setZero();
-    for (int p : supportColumns_[slot]) sum += w.row(p).transpose();
-    out.values.row(rowOfSlot[slot]) -= sum.transpose() / precision_[static_cast<std::size_t>(supportCells_[slot])];
+    for (int p : columnsThrough_[j]) sum += w.row(p).transpose();
+    out.values.row(rowOfSupport[i]) -= sum.transpose() / precision_[j];
   }
   return out;
 }

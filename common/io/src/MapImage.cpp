@@ -1,14 +1,36 @@
 #include "mapcomm/io/MapImage.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "mapcomm/io/MemoryLimit.hpp"
+
 namespace mapcomm::io {
+
+std::optional<GridShape> pngSize(const std::string& path) {
+  // Signature (8 bytes), then the IHDR chunk: length (4), "IHDR" (4), width (4), height (4), big-endian.
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[24];
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return std::nullopt;
+  const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!std::equal(signature, signature + 8, header) || !std::equal(header + 12, header + 16, "IHDR")) return std::nullopt;
+  auto word = [&](int at) {
+    return (std::uint32_t{header[at]} << 24) | (std::uint32_t{header[at + 1]} << 16) | (std::uint32_t{header[at + 2]} << 8) |
+           std::uint32_t{header[at + 3]};
+  };
+  const std::uint32_t width = word(16), height = word(20);
+  if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff) return std::nullopt;
+  return GridShape{static_cast<int>(height), static_cast<int>(width)};
+}
 
 GridMap loadMapImage(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": map file does not exist");
+  if (const std::optional<GridShape> size = pngSize(path)) checkMapFitsInMemory(*size, processMemoryLimit(), path);
   const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error(path + ": not a readable image (expected a grayscale PNG)");
   if (image.channels() != 1)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
 
 namespace mapcomm::io {
@@ -153,18 +154,6 @@ std::string readFile(const std::string& path, const std::string& what) {
   buffer << in.rdbuf();
   return buffer.str();
 }
-
-struct Fnv1a {
-  std::uint64_t value = 1469598103934665603ULL;
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      value ^= bytes[i];
-      value *= 1099511628211ULL;
-    }
-  }
-  void add(const std::string& s) { add(s.data(), s.size()); }
-};
 
 std::string canonical(const Scenario& s) {
   std::ostringstream out;

@@ -245,7 +245,21 @@ void QpDecoder::addAverage(const std::vector<int>& cells, double value, double v
   addRow(std::move(sorted), value, 1);
 }
 
-std::vector<double> QpDecoder::projectedMean() {
+const std::vector<int>& QpDecoder::update() {
+  std::vector<double> next = solveAll();
+  if (estimate_.empty()) estimate_.assign(next.size(), clamp01(priorMean_));
+  changed_.clear();
+  for (std::size_t j = 0; j < next.size(); ++j)
+    if (next[j] != estimate_[j]) changed_.push_back(static_cast<int>(j));
+  estimate_ = std::move(next);
+  return changed_;
+}
+
+double QpDecoder::projectedMeanAt(int cell) const {
+  return estimate_.empty() ? clamp01(priorMean_) : estimate_[static_cast<std::size_t>(cell)];
+}
+
+std::vector<double> QpDecoder::solveAll() {
   const auto start = std::chrono::steady_clock::now();
   const double x0 = clamp01(priorMean_);
   std::vector<double> estimate(static_cast<std::size_t>(grid_.cellCount()), x0);

@@ -21,6 +21,7 @@
 #include "mapcomm/core/Codebook.hpp"
 #include "mapcomm/core/Encoder.hpp"
 #include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/IncrementalPlanner.hpp"
 #include "mapcomm/core/MapDecoder.hpp"
 #include "mapcomm/core/MapEstimator.hpp"
 #include "mapcomm/core/Messages.hpp"
@@ -84,6 +85,8 @@ class ActorAgent {
   MapDecoder& decoder() { return *decoder_; }
   const std::vector<int>& traversed() const { return traversed_; }  // every cell entered, in order
   double accumulatedCost() const { return accumulatedCost_; }
+  /// Time of pi*_{-1}, the first plan on the prior (made by the constructor), milliseconds.
+  double firstPlanMs() const { return firstPlanMs_; }
 
  private:
   const Scenario& scenario_;
@@ -92,7 +95,7 @@ class ActorAgent {
   Framework framework_;
   Quantizer quantizer_;
   std::unique_ptr<MapDecoder> decoder_;
-  PathPlanner planner_;
+  IncrementalPlanner planner_;
   std::mt19937_64 noise_;
   std::mt19937_64 targetWalk_;
   int step_ = 0;
@@ -108,6 +111,7 @@ class ActorAgent {
   std::vector<Cell> trail_;               // ASW: positions at the steps since the last exchange
   std::vector<int> traversed_;
   double accumulatedCost_ = 0.0;
+  double firstPlanMs_ = 0.0;
   bool done_ = false;
   bool reachedGoal_ = false;
   StepRecord current_;

@@ -1,5 +1,6 @@
 #pragma once
 // The Sensor's encoder (the paper's equation 11): exhaustive search over the codebook.
+#include <functional>
 #include <vector>
 
 #include "mapcomm/core/Codebook.hpp"
@@ -30,8 +31,10 @@ struct EncoderChoice {
 /// x_hat(theta) the projected mean of `mirror` after the noise-free abstraction o = A^theta x_tilde
 /// with per-cell variance `variance` (V^S plus the quantisation variance); k(theta) counts the
 /// compressed cells actually sent at `centre` (in-map). Ties go to the lower template index.
-/// Preconditions: every cell of the window at `centre` is sensed; weights has N entries.
-EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, const std::vector<double>& weights,
+/// `weight(j)` is w_j (the path converter's, PathConverter::weight); it is asked only for
+/// sensed cells. Preconditions: every cell of the window at `centre` is sensed.
+using CellWeight = std::function<double(int cell)>;
+EncoderChoice selectAbstraction(MapEstimator& mirror, const SensedMap& sensed, const CellWeight& weight,
                                 const Codebook& codebook, const Cell& centre, double variance, double lambdaPerCell);
 
 }  // namespace mapcomm

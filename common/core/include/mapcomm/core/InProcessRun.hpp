@@ -15,6 +15,7 @@ struct InProcessResult {
   std::vector<double> finalEstimate;   // projected
   std::vector<int> actorTraversed;     // cells entered
   std::vector<Cell> sensorPositions;   // p^S_t for the steps the Sensor sent
+  double firstPlanMs = 0.0;            // pi*_{-1} on the prior, not among the steps' plannerMs
 };
 
 /// Called after every step's endStep with the Actor, the plan packet it sent at the start of

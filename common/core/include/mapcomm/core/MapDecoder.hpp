@@ -1,7 +1,11 @@
 #pragma once
-// What the Actor needs of a decoder: fuse readings, return the projected estimate. The exact
-// Kalman decoder (MapEstimator) implements it; so does the predecessor's QP baseline
-// (common/qp, optional, for noise-free timing comparisons).
+// What the Actor needs of a decoder: fuse readings, then read the projected estimate cell by
+// cell and learn which cells changed. The exact Kalman decoder (MapEstimator) implements it;
+// so does the predecessor's QP baseline (common/qp, optional, for noise-free timing comparisons).
+//
+// A step's use: addDirect / addAverage for the step's readings, then update() once, then
+// projectedMeanAt() for the cells update() returned (the planner's repair). Nothing here is
+// proportional to the map's size except projectedMean(), which is for output files.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -17,8 +21,20 @@ class MapDecoder {
   virtual void addDirect(int cell, double value, double variance, int count = 1) = 0;
   /// One reading of the mean of `cells` (distinct) with noise variance `variance` (> 0).
   virtual void addAverage(const std::vector<int>& cells, double value, double variance) = 0;
-  /// The estimate x_hat in [0, 1]^N (row-major).
-  virtual std::vector<double> projectedMean() = 0;
+  /// Brings the estimate up to date with every reading so far. Returns the cells (linear
+  /// indices, each once, in no particular order) whose projected estimate differs from its
+  /// value at the previous call (the first call: from the prior mean, projected). Valid until
+  /// the next call.
+  virtual const std::vector<int>& update() = 0;
+  /// The estimate x_hat at `cell`, in [0, 1], as of the last update(). Precondition: on the map.
+  virtual double projectedMeanAt(int cell) const = 0;
+  /// N, the number of cells of the decoder's grid.
+  virtual int cellCount() const = 0;
+
+  /// The whole estimate x_hat in [0, 1]^N (row-major), after update(). O(N): for outputs
+  /// only. It consumes update()'s list of changed cells: do not call it between steps of a
+  /// caller that tracks changes (the Actor's planner).
+  std::vector<double> projectedMean();
 };
 
 /// Builds a decoder for a grid and a prior mean (prior variance 1).

@@ -7,15 +7,20 @@
 // The posterior information matrix is Lambda = D + U C U^T with D diagonal (prior plus all
 // direct readings), U's columns the indicator vectors 1_S of the non-singleton averages and
 // C = diag(1 / (|S|^2 V)). By Woodbury, Lambda^-1 = D^-1 - D^-1 U M^-1 U^T D^-1 with the
-// m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages). Memory grows with the
-// cells and averages that measurements touch; per-cell vectors are O(N).
+// m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages), kept in the averages'
+// arrival order with its LDL^T factor (EnvelopeLdlt): a step refactorises only the rows of the
+// averages its readings touch and those after them.
+//
+// Storage: 4 bytes per map cell (the cell's slot, or "untouched": still at the prior), and per
+// touched cell its D, eta and mean (bytesPerCell() reports the per-map-cell part). A step's work
+// depends on what the measurements touched, never on the map's size.
 //
 // The Kalman form of the paper, applied measurement by measurement, gives the same posterior
 // (tests/DecoderTest.cpp checks this against a dense reference to 1e-9).
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <unordered_map>
+#include <Eigen/Dense>
 #include <vector>
+
+#include "mapcomm/core/EnvelopeLdlt.hpp"
 
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/MapDecoder.hpp"
@@ -35,10 +40,15 @@ class MapEstimator : public MapDecoder {
   /// noise variance `variance` (> 0). A single cell is a direct reading.
   void addAverage(const std::vector<int>& cells, double value, double variance) override;
 
-  /// Posterior mean x_hat' (unprojected, carried forward by the filter). Solves if needed.
-  const std::vector<double>& mean();
-  /// Projection of the mean onto [0, 1] (the paper's equation 6): the output estimate x_hat.
-  std::vector<double> projectedMean() override;
+  /// Solves, and returns the cells whose projected mean changed since the last call.
+  const std::vector<int>& update() override;
+  /// Projection of the mean at `cell` onto [0, 1] (the paper's equation 6), as of the last
+  /// update() (or solve through mean()).
+  double projectedMeanAt(int cell) const override;
+  int cellCount() const override { return grid_.cellCount(); }
+
+  /// Posterior mean x_hat'_cell (unprojected, carried forward by the filter). Solves if needed.
+  double mean(int cell);
 
   /// Posterior covariance block Sigma[cells, cells]. Precondition: `cells` are distinct.
   Eigen::MatrixXd covarianceBlock(const std::vector<int>& cells);
@@ -57,49 +67,39 @@ class MapEstimator : public MapDecoder {
   double priorMean() const { return priorMean_; }
   int averageCount() const { return static_cast<int>(columns_.size()); }
   /// Cells that any measurement has touched.
-  int touchedCellCount() const { return static_cast<int>(touched_.size()); }
-  bool isTouched(int cell) const { return touchedFlag_[static_cast<std::size_t>(cell)] != 0; }
+  int touchedCellCount() const { return static_cast<int>(cellOfSlot_.size()); }
+  bool isTouched(int cell) const { return slotOf_[static_cast<std::size_t>(cell)] >= 0; }
+  /// Bytes held per map cell whatever the measurements (the per-touched-cell part excluded).
+  static constexpr int bytesPerCell() { return sizeof(int); }
 
  private:
   struct Column {
-    std::vector<int> cells;
-    double inverseWeight;  // C^-1 = |S|^2 V
+    std::vector<int> slots;  // the average's cells, as slots
+    double inverseWeight;    // C^-1 = |S|^2 V
   };
-  void touch(int cell);
-  void factorise();
+  int slotFor(int cell);  // the cell's slot, created at the prior if untouched
   void solve();
-  double& mEntry(int p, int q);  // upper triangle, p <= q
+  void markForReport(int slot);
 
   GridShape grid_;
   double priorMean_;
+  std::vector<int> slotOf_;          // per map cell: slot, or -1 (untouched, at the prior)
+  // Per slot (touched cell):
+  std::vector<int> cellOfSlot_;
   std::vector<double> precision_;    // D, diagonal of the information from prior and direct readings
   std::vector<double> information_;  // eta, the information vector
   std::vector<double> mean_;         // x_hat'
-  std::vector<char> touchedFlag_;
-  std::vector<int> touched_;
-  std::vector<int> changedDirect_;   // cells whose D or eta changed since the last solve
+  std::vector<double> reported_;     // projected mean at the last update()
+  std::vector<int> reportStamp_;     // == reportRound_: already a candidate this round
+  std::vector<std::vector<int>> columnsThrough_;  // the averages through each slot
+  std::vector<int> supportSlots_;    // slots in some average, in order of first use
+
+  std::vector<int> changedDirect_;   // slots whose D or eta changed since the last solve
+  std::vector<int> reportCandidates_;  // slots whose mean may have changed since the last update()
+  int reportRound_ = 1;
+  std::vector<int> changedCells_;    // update()'s answer
   std::vector<Column> columns_;
-  const std::vector<int>* columnsOf(int cell) const {
-    const int slot = supportSlot_[static_cast<std::size_t>(cell)];
-    return slot < 0 ? nullptr : &supportColumns_[static_cast<std::size_t>(slot)];
-  }
-  std::vector<int> supportSlot_;                  // per cell: index into supportCells_, or -1
-  std::vector<int> supportCells_;                 // cells in some column, in order of first use
-  std::vector<std::vector<int>> supportColumns_;  // the columns through each support cell
-  std::vector<std::unordered_map<int, double>> mUpper_;  // M, upper triangle by row
-  // The factorisation of M, a cache: a copied estimator refactorises on first use.
-  struct Factor {
-    Factor() = default;
-    Factor(const Factor&) {}
-    Factor& operator=(const Factor&) {
-      valid = false;
-      return *this;
-    }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
-    bool valid = false;
-  };
-  Factor factor_;
-  bool factorDirty_ = false;
+  EnvelopeLdlt m_;  // M and its factorisation
   bool meanDirty_ = false;
 };
 

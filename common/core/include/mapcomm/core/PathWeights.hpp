@@ -6,36 +6,34 @@
 
 namespace mapcomm {
 
-/// w(p) = max over path cells p* of exp(-||p - p*||^2 / (2 sigma^2)), distances in cells.
-/// Computed as the Gaussian of the exact squared Euclidean distance to the nearest path cell
-/// (a separable distance transform, O(N)). An empty path gives all-zero weights.
-/// Precondition: sigma > 0.
-std::vector<double> pathWeights(const GridShape& grid, const std::vector<int>& path, double sigma);
-
-/// The same function, for repeated use on one grid (the Sensor, every step): keeps its buffers
-/// and a table of exp(-d^2 / (2 sigma^2)) over the integer squared distances d^2 the grid has,
-/// so that a step allocates nothing and evaluates no exponential.
+/// w(p) = max over path cells p* of exp(-||p - p*||^2 / (2 sigma^2)), distances in cells,
+/// evaluated only at the cells asked for (the encoder reads the Sensor's window and the cells it
+/// has sensed), never over the whole map. For one path (set once per step) a weight is a scan of
+/// the path that skips what cannot be nearer: consecutive path cells are at most `step` apart
+/// (1 for the Actor's 4-connected plans), so a cell at distance d from path cell i is at least
+/// d - step * |j - i| from path cell j. Holds O(|path|) memory, nothing per map cell.
+///
+/// The value is exp(-d2 * (1 / (2 sigma^2))) with d2 the exact integer squared distance to the
+/// nearest path cell: bit for bit the value the previous whole-map distance transform gave.
 class PathConverter {
  public:
   /// Precondition: sigma > 0 (std::invalid_argument otherwise).
   PathConverter(const GridShape& grid, double sigma);
-  /// Weights for `path` (linear indices); valid until the next call.
-  const std::vector<double>& weights(const std::vector<int>& path);
+  /// The path (linear indices on the map, any order, repeats allowed) for the next weight() calls.
+  void setPath(const std::vector<int>& path);
+  /// w(cell) for the current path; 0 if the path is empty. Precondition: cell on the map.
+  double weight(int cell) const;
 
  private:
-  /// 1-D squared distance transform of `lines` lines of `length` cells each, in place in
-  /// squared_; line l starts at cell l * lineStride, its cells are cellStride apart.
-  void transformLines(int lines, int length, int lineStride, int cellStride);
-
   GridShape grid_;
-  std::vector<double> table_;    // by squared distance
-  std::vector<double> squared_;  // per cell
-  std::vector<double> weights_;  // per cell
-  std::vector<double> line_, lineOut_, breaks_;
-  std::vector<int> sites_;
+  double scale_;               // 1 / (2 sigma^2), per squared cell
+  std::vector<int> rows_, cols_;  // the path's cells, in path order
+  double step_ = 1.0;          // largest distance between consecutive path cells, cells (>= 1)
+  mutable std::size_t hint_ = 0;  // path index nearest to the last cell asked for (a search start)
 };
 
-/// The same function by the direct formula, O(N * |path|): the reference used by the tests.
+/// The same function by the direct formula, O(N * |path|) over the whole map: the reference
+/// used by the tests.
 std::vector<double> pathWeightsDirect(const GridShape& grid, const std::vector<int>& path, double sigma);
 
 }  // namespace mapcomm

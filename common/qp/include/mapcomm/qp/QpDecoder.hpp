@@ -78,9 +78,12 @@ class QpDecoder : public MapDecoder {
   void addDirect(int cell, double value, double variance, int count = 1) override;
   /// One reading of the mean of `cells` (distinct, on the map, not empty). Variance ignored.
   void addAverage(const std::vector<int>& cells, double value, double variance) override;
-  /// Solves the QP over the whole history from scratch and returns x in [0, 1]^N.
+  /// Solves the QP over the whole history from scratch (x in [0, 1]^N) and returns the cells
+  /// whose value changed. O(N) per call: this is the baseline, not a fast decoder.
   /// Throws std::runtime_error with Ipopt's status if the solve fails.
-  std::vector<double> projectedMean() override;
+  const std::vector<int>& update() override;
+  double projectedMeanAt(int cell) const override;
+  int cellCount() const override { return grid_.cellCount(); }
 
   const GridShape& grid() const { return grid_; }
   double priorMean() const { return priorMean_; }
@@ -104,6 +107,10 @@ class QpDecoder : public MapDecoder {
     std::size_t operator()(const std::vector<int>& cells) const;
   };
   void addRow(std::vector<int> sortedCells, double value, long long count);
+  std::vector<double> solveAll();
+
+  std::vector<double> estimate_;  // as of the last update()
+  std::vector<int> changed_;
 
   GridShape grid_;
   double priorMean_;
