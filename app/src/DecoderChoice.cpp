@@ -9,7 +9,7 @@
 namespace mapcomm::app {
 
 DecoderFactory decoderFactoryFor(const Scenario& scenario) {
-  if (scenario.decoder != "qp") return kalmanDecoderFactory();
+  if (scenario.decoder != "qp") return kalmanDecoderFactory(scenario.decoder == "kalman-envelope");
 #ifdef MAPCOMM_HAVE_QP
   return qpDecoderFactory();
 #else

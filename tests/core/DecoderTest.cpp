@@ -31,59 +31,62 @@ std::vector<int> randomCells(std::mt19937_64& rng, const GridShape& grid, int si
 }
 
 void checkAgainstDense(const Case& tc, std::uint64_t seed) {
-  SCOPED_TRACE(testing::seedMessage(seed));
-  std::mt19937_64 rng(seed);
-  const GridShape grid{tc.rows, tc.cols};
-  const double prior = 0.2;
-  MapEstimator fast(grid, prior);
-  testing::DenseKalman dense(grid.cellCount(), prior);
-  std::uniform_real_distribution<double> value(-0.2, 1.2), logVariance(-6.0, -1.0);
-  std::uniform_int_distribution<int> size(2, tc.maxAverageSize), kind(0, tc.directs + tc.averages - 1);
-  std::uniform_int_distribution<int> anyCell(0, grid.cellCount() - 1);
-  int directs = tc.directs, averages = tc.averages;
-  while (directs + averages > 0) {
-    const double variance = std::pow(10.0, logVariance(rng));
-    const bool direct = averages == 0 || (directs > 0 && kind(rng) < directs);
-    if (direct) {
-      const int cell = anyCell(rng);
-      const double v = value(rng);
-      fast.addDirect(cell, v, variance);
-      dense.update({cell}, v, variance);
-      --directs;
-    } else {
-      const std::vector<int> cells = randomCells(rng, grid, std::min(size(rng), grid.cellCount()));
-      const double v = value(rng);
-      fast.addAverage(cells, v, variance);
-      dense.update(cells, v, variance);
-      --averages;
+  for (const auto factorisation : {MapEstimator::Factorisation::Sparse, MapEstimator::Factorisation::Envelope}) {
+    SCOPED_TRACE(testing::seedMessage(seed) +
+                 (factorisation == MapEstimator::Factorisation::Sparse ? " sparse LDL^T" : " envelope LDL^T"));
+    std::mt19937_64 rng(seed);
+    const GridShape grid{tc.rows, tc.cols};
+    const double prior = 0.2;
+    MapEstimator fast(grid, prior, factorisation);
+    testing::DenseKalman dense(grid.cellCount(), prior);
+    std::uniform_real_distribution<double> value(-0.2, 1.2), logVariance(-6.0, -1.0);
+    std::uniform_int_distribution<int> size(2, tc.maxAverageSize), kind(0, tc.directs + tc.averages - 1);
+    std::uniform_int_distribution<int> anyCell(0, grid.cellCount() - 1);
+    int directs = tc.directs, averages = tc.averages;
+    while (directs + averages > 0) {
+      const double variance = std::pow(10.0, logVariance(rng));
+      const bool direct = averages == 0 || (directs > 0 && kind(rng) < directs);
+      if (direct) {
+        const int cell = anyCell(rng);
+        const double v = value(rng);
+        fast.addDirect(cell, v, variance);
+        dense.update({cell}, v, variance);
+        --directs;
+      } else {
+        const std::vector<int> cells = randomCells(rng, grid, std::min(size(rng), grid.cellCount()));
+        const double v = value(rng);
+        fast.addAverage(cells, v, variance);
+        dense.update(cells, v, variance);
+        --averages;
+      }
+      if ((directs + averages) % 7 == 0) {  // interleave solves with updates, as the decoder does
+        for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
+      }
     }
-    if ((directs + averages) % 7 == 0) {  // interleave solves with updates, as the decoder does
-      for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
-    }
+    for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
+    // Variances of touched cells, and a covariance block mixing touched and untouched cells.
+    std::vector<int> touched;
+    for (int j = 0; j < grid.cellCount(); ++j)
+      if (fast.isTouched(j)) touched.push_back(j);
+    std::shuffle(touched.begin(), touched.end(), rng);
+    touched.resize(std::min<std::size_t>(touched.size(), 60));
+    const int extra = anyCell(rng);  // possibly untouched
+    if (std::find(touched.begin(), touched.end(), extra) == touched.end()) touched.push_back(extra);
+    const Eigen::MatrixXd block = fast.covarianceBlock(touched);
+    for (std::size_t a = 0; a < touched.size(); ++a)
+      for (std::size_t b = 0; b < touched.size(); ++b)
+        ASSERT_NEAR(block(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)), dense.covariance()(touched[a], touched[b]), 1e-9);
+    // Sigma * delta on a few cells.
+    const Eigen::MatrixXd delta = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(touched.size()), 3);
+    const MapEstimator::SparseRows product = fast.covarianceTimes(touched, delta);
+    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
+    for (std::size_t a = 0; a < touched.size(); ++a) full.row(touched[a]) += delta.row(static_cast<Eigen::Index>(a));
+    const Eigen::MatrixXd expected = dense.covariance() * full;
+    Eigen::MatrixXd got = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
+    for (std::size_t i = 0; i < product.cells.size(); ++i) got.row(product.cells[i]) += product.values.row(static_cast<Eigen::Index>(i));
+    for (int j = 0; j < grid.cellCount(); ++j)
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(got(j, c), expected(j, c), 1e-9) << "cell " << j;
   }
-  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_NEAR(fast.mean(j), dense.mean()[j], 1e-9) << "cell " << j;
-  // Variances of touched cells, and a covariance block mixing touched and untouched cells.
-  std::vector<int> touched;
-  for (int j = 0; j < grid.cellCount(); ++j)
-    if (fast.isTouched(j)) touched.push_back(j);
-  std::shuffle(touched.begin(), touched.end(), rng);
-  touched.resize(std::min<std::size_t>(touched.size(), 60));
-  const int extra = anyCell(rng);  // possibly untouched
-  if (std::find(touched.begin(), touched.end(), extra) == touched.end()) touched.push_back(extra);
-  const Eigen::MatrixXd block = fast.covarianceBlock(touched);
-  for (std::size_t a = 0; a < touched.size(); ++a)
-    for (std::size_t b = 0; b < touched.size(); ++b)
-      ASSERT_NEAR(block(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)), dense.covariance()(touched[a], touched[b]), 1e-9);
-  // Sigma * delta on a few cells.
-  const Eigen::MatrixXd delta = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(touched.size()), 3);
-  const MapEstimator::SparseRows product = fast.covarianceTimes(touched, delta);
-  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
-  for (std::size_t a = 0; a < touched.size(); ++a) full.row(touched[a]) += delta.row(static_cast<Eigen::Index>(a));
-  const Eigen::MatrixXd expected = dense.covariance() * full;
-  Eigen::MatrixXd got = Eigen::MatrixXd::Zero(grid.cellCount(), 3);
-  for (std::size_t i = 0; i < product.cells.size(); ++i) got.row(product.cells[i]) += product.values.row(static_cast<Eigen::Index>(i));
-  for (int j = 0; j < grid.cellCount(); ++j)
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(got(j, c), expected(j, c), 1e-9) << "cell " << j;
 }
 
 TEST(DecoderTest, MatchesDenseKalmanOnSmallMaps) {

@@ -13,11 +13,13 @@ void EnvelopeLdlt::appendRow(int first) {
   l_.emplace_back(static_cast<std::size_t>(n - first + 1), 0.0);
   stored_ += static_cast<std::size_t>(n - first + 1);
   staleFrom_ = std::min(staleFrom_, n);
+  ++version_;
 }
 
 double& EnvelopeLdlt::entry(int p, int q) {
   if (p > q) std::swap(p, q);
   staleFrom_ = std::min(staleFrom_, q);
+  ++version_;
   return a_[static_cast<std::size_t>(q)][static_cast<std::size_t>(p - first_[static_cast<std::size_t>(q)])];
 }
 

@@ -10,9 +10,10 @@ namespace {
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 }  // namespace
 
-DecoderFactory kalmanDecoderFactory() {
-  return [](const GridShape& grid, double priorMean) -> std::unique_ptr<MapDecoder> {
-    return std::make_unique<MapEstimator>(grid, priorMean);
+DecoderFactory kalmanDecoderFactory(bool envelope) {
+  const auto factorisation = envelope ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse;
+  return [factorisation](const GridShape& grid, double priorMean) -> std::unique_ptr<MapDecoder> {
+    return std::make_unique<MapEstimator>(grid, priorMean, factorisation);
   };
 }
 
@@ -24,8 +25,42 @@ std::vector<double> MapDecoder::projectedMean() {
   return estimate;
 }
 
-MapEstimator::MapEstimator(GridShape grid, double priorMean)
-    : grid_(grid), priorMean_(priorMean), slotOf_(static_cast<std::size_t>(grid.cellCount()), -1) {}
+MapEstimator::MapEstimator(GridShape grid, double priorMean, Factorisation factorisation)
+    : grid_(grid),
+      priorMean_(priorMean),
+      slotOf_(static_cast<std::size_t>(grid.cellCount()), -1),
+      factorisation_(factorisation) {}
+
+void MapEstimator::factorise() {
+  if (factorisation_ == Factorisation::Envelope) {
+    m_.factorise();
+    return;
+  }
+  if (sparse_.valid && sparse_.version == m_.version()) return;
+  // M's lower triangle as a sparse matrix, its entries those the averages' overlaps created
+  // (every one a sum of 1/D_j > 0: the envelope's other entries are exactly 0).
+  const int m = m_.size();
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int q = 0; q < m; ++q)
+    for (int p = m_.first(q); p <= q; ++p)
+      if (const double value = m_.at(q, p); value != 0.0) triplets.emplace_back(q, p, value);
+  Eigen::SparseMatrix<double> matrix(m, m);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  sparse_.ldlt.compute(matrix);
+  if (sparse_.ldlt.info() != Eigen::Success) throw std::runtime_error("decoder: factorisation of M failed");
+  sparse_.valid = true;
+  sparse_.version = m_.version();
+}
+
+template <class Matrix>
+void MapEstimator::solveM(Matrix& b) const {
+  if (factorisation_ == Factorisation::Envelope) {
+    m_.solveInPlace(b);
+    return;
+  }
+  Matrix x = sparse_.ldlt.solve(b);
+  b = std::move(x);
+}
 
 int MapEstimator::slotFor(int cell) {
   int& slot = slotOf_[static_cast<std::size_t>(cell)];
@@ -118,7 +153,7 @@ void MapEstimator::solve() {
   }
   changedDirect_.clear();
   if (!columns_.empty()) {
-    m_.factorise();
+    factorise();
     // x = y - D^-1 U M^-1 U^T y, with y = D^-1 eta.
     Eigen::VectorXd z(static_cast<Eigen::Index>(columns_.size()));
     for (std::size_t p = 0; p < columns_.size(); ++p) {
@@ -127,7 +162,7 @@ void MapEstimator::solve() {
         sum += information_[static_cast<std::size_t>(slot)] / precision_[static_cast<std::size_t>(slot)];
       z[static_cast<Eigen::Index>(p)] = sum;
     }
-    m_.solveInPlace(z);
+    solveM(z);
     const Eigen::VectorXd& w = z;
     for (int slot : supportSlots_) {
       const std::size_t j = static_cast<std::size_t>(slot);
@@ -181,7 +216,7 @@ Eigen::MatrixXd MapEstimator::covarianceBlock(const std::vector<int>& cells) {
   for (int slot : slots)
     if (slot >= 0) cols.insert(cols.end(), columnsThrough_[static_cast<std::size_t>(slot)].begin(), columnsThrough_[static_cast<std::size_t>(slot)].end());
   if (cols.empty()) return block;
-  m_.factorise();
+  factorise();
   std::sort(cols.begin(), cols.end());
   cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
   const Eigen::Index k = static_cast<Eigen::Index>(cols.size());
@@ -198,7 +233,7 @@ Eigen::MatrixXd MapEstimator::covarianceBlock(const std::vector<int>& cells) {
   const Eigen::Index m = static_cast<Eigen::Index>(columns_.size());
   Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m, k);
   for (Eigen::Index i = 0; i < k; ++i) unit(cols[static_cast<std::size_t>(i)], i) = 1.0;
-  m_.solveInPlace(unit);
+  solveM(unit);
   const Eigen::MatrixXd& inverseColumns = unit;
   Eigen::MatrixXd inverseBlock(k, k);
   for (Eigen::Index i = 0; i < k; ++i) inverseBlock.row(i) = inverseColumns.row(cols[static_cast<std::size_t>(i)]);
@@ -222,7 +257,7 @@ MapEstimator::SparseRows MapEstimator::covarianceTimes(const std::vector<int>& c
     out.values = std::move(scaled);
     return out;
   }
-  m_.factorise();
+  factorise();
   // T = U^T D^-1 Delta; W = M^-1 T; result = D^-1 Delta - D^-1 U W.
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(columns_.size()), rhs);
   for (std::size_t a = 0; a < cells.size(); ++a) {
@@ -230,7 +265,7 @@ MapEstimator::SparseRows MapEstimator::covarianceTimes(const std::vector<int>& c
     if (slot < 0) continue;
     for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) t.row(p) += scaled.row(static_cast<Eigen::Index>(a));
   }
-  m_.solveInPlace(t);
+  solveM(t);
   const Eigen::MatrixXd& w = t;
   // Rows: `cells` first, then the remaining support cells.
   std::unordered_map<int, Eigen::Index> rowOfSlot;

@@ -28,6 +28,14 @@ class EnvelopeLdlt {
   void factorise();
   /// Solves A X = B in place, column by column. Precondition: factorise() since the last change.
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> b) const;
+  /// First column of row q's envelope. Precondition: 0 <= q < size().
+  int first(int q) const { return first_[static_cast<std::size_t>(q)]; }
+  /// Entry (q, p) for first(q) <= p <= q (read only, no change mark).
+  double at(int q, int p) const {
+    return a_[static_cast<std::size_t>(q)][static_cast<std::size_t>(p - first_[static_cast<std::size_t>(q)])];
+  }
+  /// Counts appendRow() and entry() calls: equal counts, unchanged matrix.
+  unsigned long long version() const { return version_; }
   /// Envelope entries stored (for memory reports).
   long long envelopeSize() const { return static_cast<long long>(stored_); }
 
@@ -37,6 +45,7 @@ class EnvelopeLdlt {
   std::vector<std::vector<double>> l_;      // row q: L(q, first_q .. q - 1), then D(q) last
   int staleFrom_ = 0;                       // rows >= this need refactorising
   std::size_t stored_ = 0;
+  unsigned long long version_ = 0;
 };
 
 }  // namespace mapcomm

@@ -8,8 +8,12 @@
 // direct readings), U's columns the indicator vectors 1_S of the non-singleton averages and
 // C = diag(1 / (|S|^2 V)). By Woodbury, Lambda^-1 = D^-1 - D^-1 U M^-1 U^T D^-1 with the
 // m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages), kept in the averages'
-// arrival order with its LDL^T factor (EnvelopeLdlt): a step refactorises only the rows of the
-// averages its readings touch and those after them.
+// arrival order (EnvelopeLdlt's storage). Two factorisations of M (Factorisation):
+// - Sparse (the default): Eigen's SimplicialLDLT with its fill-reducing (AMD) ordering, redone
+//   from scratch whenever M changed. This is the decoder of the published results, bit for bit.
+// - Envelope: EnvelopeLdlt's LDL^T in natural order, a step refactorises only the rows of the
+//   averages its readings touch and those after them (cheap over long horizons). Its rounding
+//   differs from Sparse's (estimates agree to ~1e-15, the 8th digit of estimate.csv may not).
 //
 // Storage: 4 bytes per map cell (the cell's slot, or "untouched": still at the prior), and per
 // touched cell its D, eta and mean (bytesPerCell() reports the per-map-cell part). A step's work
@@ -18,6 +22,8 @@
 // The Kalman form of the paper, applied measurement by measurement, gives the same posterior
 // (tests/DecoderTest.cpp checks this against a dense reference to 1e-9).
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 #include <vector>
 
 #include "mapcomm/core/EnvelopeLdlt.hpp"
@@ -29,8 +35,9 @@ namespace mapcomm {
 
 class MapEstimator : public MapDecoder {
  public:
+  enum class Factorisation { Sparse, Envelope };
   /// Prior mean mu0 for every cell, prior variance 1, no cross-covariance.
-  MapEstimator(GridShape grid, double priorMean);
+  MapEstimator(GridShape grid, double priorMean, Factorisation factorisation = Factorisation::Sparse);
 
   /// `count` independent readings of cell `cell`, each with value `value` and noise variance
   /// `variance` (> 0). Equivalent to `count` sequential Kalman updates with the same reading.
@@ -79,6 +86,9 @@ class MapEstimator : public MapDecoder {
   };
   int slotFor(int cell);  // the cell's slot, created at the prior if untouched
   void solve();
+  void factorise();  // M's factorisation up to date
+  template <class Matrix>
+  void solveM(Matrix& b) const;  // b := M^-1 b, after factorise()
   void markForReport(int slot);
 
   GridShape grid_;
@@ -99,7 +109,21 @@ class MapEstimator : public MapDecoder {
   int reportRound_ = 1;
   std::vector<int> changedCells_;    // update()'s answer
   std::vector<Column> columns_;
-  EnvelopeLdlt m_;  // M and its factorisation
+  EnvelopeLdlt m_;  // M (and its factorisation if Envelope)
+  Factorisation factorisation_;
+  // Sparse: the factorisation of M, a cache; a copied estimator refactorises on first use.
+  struct SparseFactor {
+    SparseFactor() = default;
+    SparseFactor(const SparseFactor&) {}
+    SparseFactor& operator=(const SparseFactor&) {
+      valid = false;
+      return *this;
+    }
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+    unsigned long long version = 0;  // m_.version() when factorised
+    bool valid = false;
+  };
+  SparseFactor sparse_;
   bool meanDirty_ = false;
 };
 

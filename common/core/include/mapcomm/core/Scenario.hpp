@@ -83,7 +83,10 @@ struct Scenario {
   double priorMean = 0.2;    // x_hat_0, prior variance 1
   EncoderParams encoder;
   BitParams bits;
-  std::string decoder = "kalman";  // "kalman" or "qp" (the predecessor's decoder, noise-free only)
+  // "kalman", "kalman-envelope" (the same decoder, M's factorisation updated incrementally:
+  // MapEstimator::Factorisation::Envelope, for long horizons and large maps; rounding differs)
+  // or "qp" (the predecessor's decoder, noise-free only).
+  std::string decoder = "kalman";
 
   int maxSteps(const GridShape& grid) const {
     return actor.maxSteps > 0 ? actor.maxSteps : 4 * (grid.rows + grid.cols);
