@@ -93,10 +93,17 @@ struct CpuTimedRun {
   Percentiles decoder, encoder, planner;
   double firstPlanMs = 0.0;
 };
+// The decoder's factorisation of M follows scenario.decoder ("kalman" or "kalman-envelope"), as
+// the Sensor's mirror does.
+MapEstimator::Factorisation factorisationOf(const Scenario& scenario) {
+  return scenario.decoder == "kalman-envelope" ? MapEstimator::Factorisation::Envelope
+                                               : MapEstimator::Factorisation::Sparse;
+}
 CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook) {
   CpuTimedDecoder* timed = nullptr;
-  const DecoderFactory factory = [&timed](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
-    auto decoder = std::make_unique<CpuTimedDecoder>(std::make_unique<MapEstimator>(grid, prior));
+  const MapEstimator::Factorisation factorisation = factorisationOf(scenario);
+  const DecoderFactory factory = [&timed, factorisation](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
+    auto decoder = std::make_unique<CpuTimedDecoder>(std::make_unique<MapEstimator>(grid, prior, factorisation));
     timed = decoder.get();
     return decoder;
   };
@@ -161,7 +168,7 @@ struct ScaledMars {
   double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
   double hashMs = 0.0;  // the hash of the map's values alone
 };
-ScaledMars loadScaledMars(int k, int maxSteps) {
+ScaledMars loadScaledMars(int k, int maxSteps, bool envelope) {
   const io::LoadedScenario mars = io::loadScenario(kMars);
   const GridShape small = mars.map.shape();
   const GridShape big{small.rows * k, small.cols * k};
@@ -186,6 +193,7 @@ ScaledMars loadScaledMars(int k, int maxSteps) {
       "sensor.path.lane_length=" + std::to_string(s.sensor.path.laneLength * k),
       "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
       "actor.max_steps=" + std::to_string(maxSteps),
+      std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman"),
   };
   ScaledMars out;
   auto start = std::chrono::steady_clock::now();
@@ -212,34 +220,41 @@ void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProce
   state.counters["planner_bytes_per_cell"] = IncrementalPlanner::bytesPerCell();
 }
 
-// 1024 x 1024 (k = 4), the whole run.
+// 1024 x 1024 (k = 4), the whole run. range(0): 1 for the envelope factorisation of M
+// (decoder: kalman-envelope), 0 for the default (sparse LDL^T refactorised when M changed).
 void Map1024AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(4, 0);
+  const ScaledMars mars = loadScaledMars(4, 0, state.range(0) != 0);
   CpuTimedRun run;
   for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
   reportScaled(state, mars, run.result);
   reportCpu(state, run);
 }
-BENCHMARK(Map1024AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Map1024AS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// 4096 x 4096 (k = 16), the first 1500 Actor steps.
+// 4096 x 4096 (k = 16), the first 1500 Actor steps; range(0) as Map1024AS's.
 void Map4096AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(16, 1500);
+  const ScaledMars mars = loadScaledMars(16, 1500, state.range(0) != 0);
   CpuTimedRun run;
   for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
   reportScaled(state, mars, run.result);
   reportCpu(state, run);
 }
-BENCHMARK(Map4096AS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Map4096AS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
 // the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its
-// lawnmower leaves the map at step 358; see DecoderLongHistory.)
+// lawnmower leaves the map at step 358; see DecoderLongHistory.) range(1): 1 for the envelope
+// factorisation of M (decoder: kalman-envelope), 0 for the default.
 void DecoderHorizon(benchmark::State& state) {
-  const io::LoadedScenario loaded = io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
-                                                     {"sensor.horizon=" + std::to_string(state.range(0))});
+  const bool envelope = state.range(1) != 0;
+  const io::LoadedScenario loaded =
+      io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
+                       {"sensor.horizon=" + std::to_string(state.range(0)),
+                        std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman")});
   InProcessResult result;
-  for (auto _ : state) result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  for (auto _ : state)
+    result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1,
+                          kalmanDecoderFactory(envelope));
   double sum = 0.0;
   for (const StepRecord& step : result.steps) sum += step.decoderMs;
   state.counters["horizon"] = static_cast<double>(state.range(0));
@@ -249,7 +264,7 @@ void DecoderHorizon(benchmark::State& state) {
   state.counters["decoder_p50_ms"] = result.summary.decoderMs.p50;
   state.counters["decoder_p99_ms"] = result.summary.decoderMs.p99;
 }
-BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(DecoderHorizon)->ArgsProduct({{15, 150}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over a long history: the Actor's decoder fed as in scenarios/timing (the 7 x 7
 // codebook, the Sensor's lawnmower with 30-cell lanes 7 apart, V^S = 1e-9 plus quantisation, the
@@ -257,8 +272,10 @@ BENCHMARK(DecoderHorizon)->Arg(15)->Arg(150)->Iterations(1)->Unit(benchmark::kMi
 // range(0) steps of abstractions, on a 512 x 512 map so that the lawnmower stays on it. The
 // timing scenario itself ends (the Actor reaches its goal) after ~230 steps. Per step: the
 // Actor's readings, the abstraction, update(). Mean, p99 and the mean of the last 100 steps.
+// range(1): 1 for the envelope factorisation of M, 0 for the default (sparse).
 void DecoderLongHistory(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
+  const auto factorisation = state.range(1) != 0 ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse;
   const GridShape grid{512, 512};
   const Codebook book = Codebook::load(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/templates/sensor7x7-10.txt");
   LawnmowerPath lanes;
@@ -271,7 +288,7 @@ void DecoderLongHistory(benchmark::State& state) {
   const double sensorVariance = 1e-9 + 1.0 / (4095.0 * 4095.0 * 12.0), actorVariance = 1e-9;
   std::vector<double> ms;
   for (auto _ : state) {
-    MapEstimator decoder(grid, 0.2);
+    MapEstimator decoder(grid, 0.2, factorisation);
     ms.clear();
     for (int t = 0; t < steps; ++t) {
       const auto start = std::chrono::steady_clock::now();
@@ -298,7 +315,7 @@ void DecoderLongHistory(benchmark::State& state) {
   state.counters["decoder_last100_mean_ms"] = last / static_cast<double>(std::min<std::size_t>(100, ms.size()));
   state.counters["decoder_p99_ms"] = percentiles(ms).p99;
 }
-BENCHMARK(DecoderLongHistory)->Arg(15)->Arg(150)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(DecoderLongHistory)->ArgsProduct({{15, 150, 2000}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The same sequence of readings into the dense Kalman reference and the fast decoder: the
 // Actor's 11 x 11 window along a row, the Sensor's AS-like abstractions (a mix of the 16

@@ -37,13 +37,12 @@ void MapEstimator::factorise() {
     return;
   }
   if (sparse_.valid && sparse_.version == m_.version()) return;
-  // M's lower triangle as a sparse matrix, its entries those the averages' overlaps created
-  // (every one a sum of 1/D_j > 0: the envelope's other entries are exactly 0).
+  // M's lower triangle as a sparse matrix: the entries the averages' overlaps created (the
+  // envelope's other entries are structural zeros, left out as before the envelope storage).
   const int m = m_.size();
   std::vector<Eigen::Triplet<double>> triplets;
   for (int q = 0; q < m; ++q)
-    for (int p = m_.first(q); p <= q; ++p)
-      if (const double value = m_.at(q, p); value != 0.0) triplets.emplace_back(q, p, value);
+    for (int p : sparse_.rows[static_cast<std::size_t>(q)]) triplets.emplace_back(q, p, m_.at(q, p));
   Eigen::SparseMatrix<double> matrix(m, m);
   matrix.setFromTriplets(triplets.begin(), triplets.end());
   sparse_.ldlt.compute(matrix);
@@ -126,6 +125,7 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
       first = std::min(first, columnsThrough_[static_cast<std::size_t>(slot)].front());
   }
   m_.appendRow(first);
+  std::vector<int> pattern;  // Sparse: row q's off-diagonal columns
   double diagonal = s * s * variance;
   for (int cell : cells) {
     const int slot = slotFor(cell);
@@ -135,13 +135,22 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
     diagonal += inverse;
     std::vector<int>& cols = columnsThrough_[j];
     if (cols.empty()) supportSlots_.push_back(slot);
-    for (int p : cols) m_.entry(p, q) += inverse;
+    for (int p : cols) {
+      m_.entry(p, q) += inverse;
+      if (factorisation_ == Factorisation::Sparse) pattern.push_back(p);
+    }
     cols.push_back(q);
     // eta += a o / V with a = (1/s) 1_S.
     information_[j] += value / (s * variance);
   }
   columns_.push_back(std::move(column));
   m_.entry(q, q) += diagonal;
+  if (factorisation_ == Factorisation::Sparse) {
+    std::sort(pattern.begin(), pattern.end());
+    pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
+    pattern.push_back(q);
+    sparse_.rows.push_back(std::move(pattern));
+  }
   meanDirty_ = true;
 }
 

@@ -111,14 +111,16 @@ class MapEstimator : public MapDecoder {
   std::vector<Column> columns_;
   EnvelopeLdlt m_;  // M (and its factorisation if Envelope)
   Factorisation factorisation_;
-  // Sparse: the factorisation of M, a cache; a copied estimator refactorises on first use.
+  // Sparse: M's pattern and its factorisation, a cache; a copied estimator refactorises on first use.
   struct SparseFactor {
     SparseFactor() = default;
-    SparseFactor(const SparseFactor&) {}
-    SparseFactor& operator=(const SparseFactor&) {
+    SparseFactor(const SparseFactor& other) : rows(other.rows) {}
+    SparseFactor& operator=(const SparseFactor& other) {
+      rows = other.rows;
       valid = false;
       return *this;
     }
+    std::vector<std::vector<int>> rows;  // per row q of M: its non-zero columns <= q, ascending
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
     unsigned long long version = 0;  // m_.version() when factorised
     bool valid = false;
