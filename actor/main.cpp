@@ -5,12 +5,15 @@
 //
 // Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
 //             2 bad input or refused peer, 130 stopped by SIGINT/SIGTERM (results written).
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/LiveView.hpp"
+#include "mapcomm/app/Progress.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -137,6 +140,11 @@ int run(const app::RunOptions& options) {
     }
   }
 
+  // On a terminal only: mapcomm-run hands its own stderr over as --progress-fd (the Actor's
+  // stderr is its log file there).
+  std::FILE* progressStream = options.progressFd >= 0 ? ::fdopen(options.progressFd, "w") : stderr;
+  app::Progress progress(progressStream);
+  long long bitsSoFar = 0;
   while (!actor.done() && !app::stopRequested()) {
     if (sensorAlive && static_cast<std::uint32_t>(actor.step()) >= horizon) {
       link->farewell(actor.encodePlan(actor.finishedPacket()));  // past the Sensor's horizon
@@ -161,6 +169,9 @@ int run(const app::RunOptions& options) {
     record.serializedBytes = serialized;
     output.steps.push_back(record);
     if (view) view->publish(actor, plan, record);
+    bitsSoFar += record.bits;
+    const Cell at = actor.position(), goal = actor.goal();
+    progress.update(record.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bitsSoFar);
     if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
     app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));

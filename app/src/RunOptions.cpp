@@ -35,6 +35,9 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   if (program == "mapcomm-actor") {
     cli.add_option("--view", options.viewPort, "serve the live view on http://127.0.0.1:PORT/ (1..65535)");
     cli.add_option("--view-step-ms", options.viewStepMs, "with --view: each step lasts at least this many ms, to watch (0..10000)");
+    cli.add_option("--progress-fd", options.progressFd,
+                   "write the progress line (step, distance to goal, bits) to this open file descriptor "
+                   "(mapcomm-run passes its own terminal); default stderr; shown only on a terminal");
   }
   try {
     cli.parse(argc, argv);
@@ -57,6 +60,8 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
     throw std::invalid_argument("--wait-for-readers must be in 1..64, got " + std::to_string(options.waitForReaders));
   if (program == "mapcomm-actor" && cli.count("--view") && (options.viewPort < 1 || options.viewPort > 65535))
     throw std::invalid_argument("--view must be a port in 1..65535, got " + std::to_string(options.viewPort));
+  if (program == "mapcomm-actor" && cli.count("--progress-fd") && options.progressFd < 0)
+    throw std::invalid_argument("--progress-fd must be an open file descriptor (>= 0), got " + std::to_string(options.progressFd));
   if (options.viewStepMs < 0 || options.viewStepMs > 10000)
     throw std::invalid_argument("--view-step-ms must be in 0..10000, got " + std::to_string(options.viewStepMs));
   if (options.viewStepMs > 0 && options.viewPort == 0) throw std::invalid_argument("--view-step-ms needs --view PORT");

@@ -59,7 +59,10 @@ struct Child {
   bool exited = false;
 };
 
-Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log) {
+// `shareStderrAs` >= 0: the child also gets this program's stderr as that descriptor (the
+// Actor's progress line, --progress-fd), its own stdout and stderr going to `log`.
+Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log,
+            int shareStderrAs = -1) {
   std::vector<char*> argv;
   std::vector<std::string> all{program.string()};
   all.insert(all.end(), args.begin(), args.end());
@@ -67,6 +70,7 @@ Child spawn(const std::string& name, const fs::path& program, const std::vector<
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  if (shareStderrAs >= 0) posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, shareStderrAs);  // before stderr is the log
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   Child child{name};
@@ -168,7 +172,12 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> actorArgs = common;
     if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
-    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log"));
+    // Progress on this program's terminal (step, distance to goal, bits), nothing when it is not one.
+    constexpr int kProgressFd = 3;
+    const bool progress = isatty(STDERR_FILENO) == 1;
+    if (progress) actorArgs.insert(actorArgs.end(), {"--progress-fd", std::to_string(kProgressFd)});
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log",
+                             progress ? kProgressFd : -1));
     if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
     bool timedOut = false;

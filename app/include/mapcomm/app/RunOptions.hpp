@@ -26,6 +26,7 @@ struct RunOptions {
   int waitForReaders = 1;                 // readers each data writer waits for before the run
   int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none
   int viewStepMs = 0;                     // Actor: --view-step-ms, slowest pace for a watcher; 0: full speed
+  int progressFd = -1;                    // Actor: --progress-fd FD, progress line there if a terminal; -1: stderr
 };
 
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
