@@ -101,6 +101,38 @@ TEST(DecoderTest, MatchesDenseKalmanOn64x64) {
   checkAgainstDense(Case{64, 64, 150, 60, 60}, 4242);
 }
 
+// The sparse factorisation reuses its ordering and symbolic analysis while no average arrives
+// (direct readings only change M's values). That must give what a fresh analysis gives, bit for
+// bit: the published results depend on it. One estimator solves after every reading (reusing
+// the analysis after each direct one), a copy of its readings is solved only at the end.
+TEST(DecoderTest, SparseFactorisationReusedForDirectReadingsEqualsAFreshOneBitForBit) {
+  const GridShape grid{20, 20};
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  std::uniform_int_distribution<int> anyCell(0, grid.cellCount() - 1);
+  MapEstimator stepwise(grid, 0.2), once(grid, 0.2);
+  for (int round = 0; round < 12; ++round) {
+    const std::vector<int> cells = randomCells(rng, grid, 9);
+    const double v = value(rng);
+    stepwise.addAverage(cells, v, 1e-4);
+    once.addAverage(cells, v, 1e-4);
+    stepwise.update();
+    for (int k = 0; k < 5; ++k) {  // direct readings on cells of the averages: M's values change
+      const int cell = cells[static_cast<std::size_t>(k) % cells.size()];
+      const double d = value(rng);
+      stepwise.addDirect(cell, d, 1e-3);
+      once.addDirect(cell, d, 1e-3);
+      stepwise.update();
+    }
+    const int other = anyCell(rng);
+    stepwise.addDirect(other, 0.5, 1e-3);
+    once.addDirect(other, 0.5, 1e-3);
+  }
+  for (int j = 0; j < grid.cellCount(); ++j) ASSERT_EQ(stepwise.mean(j), once.mean(j)) << "cell " << j;
+  const std::vector<int> block = {0, 21, 42, 210, 399};
+  EXPECT_EQ(stepwise.covarianceBlock(block), once.covarianceBlock(block));
+}
+
 TEST(DecoderTest, UntouchedCellsKeepThePrior) {
   MapEstimator fast(GridShape{16, 16}, 0.3);
   fast.addAverage({0, 1, 2, 17}, 0.9, 1e-3);

@@ -45,7 +45,14 @@ void MapEstimator::factorise() {
     for (int p : sparse_.rows[static_cast<std::size_t>(q)]) triplets.emplace_back(q, p, m_.at(q, p));
   Eigen::SparseMatrix<double> matrix(m, m);
   matrix.setFromTriplets(triplets.begin(), triplets.end());
-  sparse_.ldlt.compute(matrix);
+  // The ordering (AMD) and the symbolic analysis depend on M's pattern alone, which only a new
+  // average changes: without one, factorize() gives what compute() would, bit for bit.
+  if (sparse_.analysedSize == m) {
+    sparse_.ldlt.factorize(matrix);
+  } else {
+    sparse_.ldlt.compute(matrix);
+    sparse_.analysedSize = m;
+  }
   if (sparse_.ldlt.info() != Eigen::Success) throw std::runtime_error("decoder: factorisation of M failed");
   sparse_.valid = true;
   sparse_.version = m_.version();

@@ -118,11 +118,13 @@ class MapEstimator : public MapDecoder {
     SparseFactor& operator=(const SparseFactor& other) {
       rows = other.rows;
       valid = false;
+      analysedSize = -1;
       return *this;
     }
     std::vector<std::vector<int>> rows;  // per row q of M: its non-zero columns <= q, ascending
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
     unsigned long long version = 0;  // m_.version() when factorised
+    int analysedSize = -1;           // size of M at ldlt's last ordering and symbolic analysis
     bool valid = false;
   };
   SparseFactor sparse_;
