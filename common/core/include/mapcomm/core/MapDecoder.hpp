@@ -32,8 +32,9 @@ class MapDecoder {
   virtual int cellCount() const = 0;
 
   /// The whole estimate x_hat in [0, 1]^N (row-major), after update(). O(N): for outputs
-  /// only. It consumes update()'s list of changed cells: do not call it between steps of a
-  /// caller that tracks changes (the Actor's planner).
+  /// only. It calls update(), so a caller that tracks changes must have read the previous
+  /// update()'s list first (ActorAgent does in endStep: after endStep it is safe, as the live
+  /// view and the replay do).
   std::vector<double> projectedMean();
 };
 
