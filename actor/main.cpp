@@ -9,6 +9,8 @@
 //             2 bad input, refused peer or a journal of another run, 130 stopped by SIGINT/SIGTERM
 //             (results written).
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
@@ -16,6 +18,7 @@
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/Progress.hpp"
 #include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -318,6 +321,12 @@ int run(const app::RunOptions& options) {
     state = SensorState::Done;
   };
 
+  // On a terminal only: mapcomm-run hands its own stderr over as --progress-fd (the Actor's
+  // stderr is its log file there).
+  std::FILE* progressStream = options.progressFd >= 0 ? ::fdopen(options.progressFd, "w") : stderr;
+  app::Progress progress(progressStream);
+  long long bitsSoFar = 0;
+  for (const StepRecord& done : output.steps) bitsSoFar += done.bits;  // replayed from the journal
   while (!actor.done() && !app::stopRequested()) {
     if (static_cast<std::uint32_t>(actor.step()) >= horizon) sayFarewell();  // past the Sensor's horizon
     const bool resync = state == SensorState::Lost && options.framework == Framework::WireAware;
@@ -365,6 +374,9 @@ int run(const app::RunOptions& options) {
     if (withoutSensor) gapSteps.push_back(static_cast<int>(plan.step));
     output.steps.push_back(record);
     if (view) view->publish(actor, plan, record);
+    bitsSoFar += record.bits;
+    const Cell at = actor.position(), goal = actor.goal();
+    progress.update(record.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bitsSoFar);
     if (record.informed) output.sensorPositions.push_back(record.sensorPosition);
     app::logDebug("step " + std::to_string(record.step) + " at " + toString(record.actorPosition) +
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));

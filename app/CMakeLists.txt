@@ -7,6 +7,7 @@ add_library(mapcomm_app
   src/CrashPoint.cpp
   src/DecoderChoice.cpp
   src/Log.cpp
+  src/Progress.cpp
   src/RunJournal.cpp
   src/RunOptions.cpp
   src/StopSignal.cpp

@@ -5,7 +5,9 @@ add_library(mapcomm_core
   core/src/BitPacking.cpp
   core/src/Codebook.cpp
   core/src/Encoder.cpp
+  core/src/EnvelopeLdlt.cpp
   core/src/GridMap.cpp
+  core/src/IncrementalPlanner.cpp
   core/src/InProcessRun.cpp
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp
@@ -25,6 +27,7 @@ add_library(mapcomm_io
   io/src/Files.cpp
   io/src/Journal.cpp
   io/src/MapImage.cpp
+  io/src/MemoryLimit.cpp
   io/src/Results.cpp
   io/src/RunPicture.cpp
   io/src/RunReport.cpp

@@ -23,16 +23,16 @@ void StepTimingDecoder::addAverage(const std::vector<int>& cells, double value, 
   pendingMs_ += msSince(t);
 }
 
-std::vector<double> StepTimingDecoder::projectedMean() {
+const std::vector<int>& StepTimingDecoder::update() {
   const auto t = Clock::now();
-  std::vector<double> x = inner_->projectedMean();
+  const std::vector<int>& changed = inner_->update();
   pendingMs_ += msSince(t);
   char line[64];
   const int n = std::snprintf(line, sizeof line, "step %.6f\n", pendingMs_);
   if (n > 0 && ::write(fd_, line, static_cast<std::size_t>(n)) < 0) {
   }  // the parent may be gone; nothing to do
   pendingMs_ = 0.0;
-  return x;
+  return changed;
 }
 
 }  // namespace mapcomm::decoder_timing

@@ -11,12 +11,14 @@ namespace mapcomm::decoder_timing {
 
 class StepTimingDecoder : public MapDecoder {
  public:
-  /// After each projectedMean (one per step) writes "step <ms>\n" to `fd`: the time spent in
-  /// `inner` since the previous projectedMean.
+  /// After each update() (one per step) writes "step <ms>\n" to `fd`: the time spent in `inner`
+  /// since the previous update().
   StepTimingDecoder(std::unique_ptr<MapDecoder> inner, int fd) : inner_(std::move(inner)), fd_(fd) {}
   void addDirect(int cell, double value, double variance, int count) override;
   void addAverage(const std::vector<int>& cells, double value, double variance) override;
-  std::vector<double> projectedMean() override;
+  const std::vector<int>& update() override;
+  double projectedMeanAt(int cell) const override { return inner_->projectedMeanAt(cell); }
+  int cellCount() const override { return inner_->cellCount(); }
 
  private:
   std::unique_ptr<MapDecoder> inner_;

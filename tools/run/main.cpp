@@ -73,9 +73,10 @@ struct Child {
 };
 
 // Starts `program` with its stdout and stderr in `log` (appended to with `appendLog`: a resumed run
-// keeps the killed run's log before its own).
+// keeps the killed run's log before its own). `shareStderrAs` >= 0: the child also gets this
+// program's stderr as that descriptor (the Actor's progress line, --progress-fd).
 Child spawn(const std::string& name, const fs::path& program, const std::vector<std::string>& args, const fs::path& log,
-            bool appendLog) {
+            bool appendLog, int shareStderrAs = -1) {
   std::vector<char*> argv;
   std::vector<std::string> all{program.string()};
   all.insert(all.end(), args.begin(), args.end());
@@ -83,6 +84,7 @@ Child spawn(const std::string& name, const fs::path& program, const std::vector<
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  if (shareStderrAs >= 0) posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, shareStderrAs);  // before stderr is the log
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | (appendLog ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   Child child{name};
@@ -198,6 +200,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> sensorArgs = common, actorArgs = common;
     sensorArgs.insert(sensorArgs.end(), {"--wait-for-readers", std::to_string(waitForReaders)});
     if (viewPort) actorArgs.insert(actorArgs.end(), {"--view", std::to_string(viewPort), "--view-step-ms", std::to_string(viewStepMs)});
+    // Progress on this program's terminal (step, distance to goal, bits), nothing when it is not one.
+    constexpr int kProgressFd = 3;
+    const bool progress = isatty(STDERR_FILENO) == 1;
+    if (progress) actorArgs.insert(actorArgs.end(), {"--progress-fd", std::to_string(kProgressFd)});
     if (f != mapcomm::Framework::Uninformed) mapcomm::tools::checkForwardedArguments("mapcomm-sensor", sensorArgs);
     mapcomm::tools::checkForwardedArguments("mapcomm-actor", actorArgs);
     mapcomm::io::checkOutputFolder(outDir);  // only now: a refused run leaves no folder behind
@@ -207,7 +213,8 @@ int main(int argc, char** argv) {
     if (f != mapcomm::Framework::Uninformed) {
       children.push_back(spawn("sensor", binDir / "mapcomm-sensor", sensorArgs, fs::path(outDir) / "sensor.log", resume));
     }
-    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log", resume));
+    children.push_back(spawn("actor", binDir / "mapcomm-actor", actorArgs, fs::path(outDir) / "actor.log", resume,
+                             progress ? kProgressFd : -1));
     if (viewPort) std::cout << "mapcomm-run: live view on http://127.0.0.1:" << viewPort << "/" << std::endl;
     const auto deadline = steady_clock::now() + duration<double>(timeoutSeconds);
     bool timedOut = false;

@@ -4,12 +4,14 @@
 // Exit codes: 0 reached the goal, 4 did not (step limit), 2 bad input, 130 stopped by
 //             SIGINT/SIGTERM (the steps so far written).
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/Progress.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
@@ -38,8 +40,18 @@ int main(int argc, char** argv) {
     const Framework f = parseFramework(framework);
     io::checkOutputFolder(outDir);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
-    InProcessResult result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, seedValue,
-                                          app::decoderFactoryFor(loaded.scenario), {}, app::stopRequested);
+    InProcessResult result;
+    {
+      app::Progress progress;  // on a terminal only
+      long long bits = 0;
+      const StepObserver observer = [&](ActorAgent& actor, const PlanPacket&, const StepRecord& step) {
+        bits += step.bits;
+        const Cell at = actor.position(), goal = actor.goal();
+        progress.update(step.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bits);
+      };
+      result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, seedValue,
+                            app::decoderFactoryFor(loaded.scenario), observer, app::stopRequested);
+    }
     const bool interrupted = app::stopRequested();
     for (StepRecord& step : result.steps)
       if (step.informed) step.cdrBytes = abstractionCdrBytes(step.packedBytes);  // what the same sample costs over DDS

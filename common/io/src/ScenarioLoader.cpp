@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
 
 namespace mapcomm::io {
@@ -147,18 +148,6 @@ std::string readFile(const std::string& path, const std::string& what) {
   return buffer.str();
 }
 
-struct Fnv1a {
-  std::uint64_t value = 1469598103934665603ULL;
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      value ^= bytes[i];
-      value *= 1099511628211ULL;
-    }
-  }
-  void add(const std::string& s) { add(s.data(), s.size()); }
-};
-
 std::string canonical(const Scenario& s) {
   std::ostringstream out;
   out << std::setprecision(17);
@@ -202,7 +191,7 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   const std::string templates = get<std::string>(root, "templates", "", path, "a file path");
   if (templates.empty()) throw std::invalid_argument(path + ": missing key 'templates'");
   s.templatesFile = resolve(templates);
-  s.decoder = get<std::string>(root, "decoder", s.decoder, path, "'kalman' or 'qp'");
+  s.decoder = get<std::string>(root, "decoder", s.decoder, path, "'kalman', 'kalman-envelope' or 'qp'");
 
   auto [ar, ac] = getPair(root, "actor.start", {0, 0}, path, true);
   s.actor.start = Cell{ar, ac};

@@ -12,7 +12,12 @@ namespace mapcomm::io {
 
 /// Throws std::runtime_error naming the file if it is missing, unreadable or not grayscale.
 /// An 8-bit map is accepted with a warning (io::warn) naming the file and the lost precision.
+/// Before decoding, checks that a run on a map of the image's size fits in the memory the
+/// process may use (MemoryLimit.hpp; PNG files only, whose size is in their header).
 GridMap loadMapImage(const std::string& path);
+
+/// The size a PNG file's header gives, without decoding it; nothing if not a PNG.
+std::optional<GridShape> pngSize(const std::string& path);
 
 /// Writes a 16-bit grayscale PNG atomically (io::writeFileAtomically).
 void saveMapImage(const std::string& path, const GridMap& map);
