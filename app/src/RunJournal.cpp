@@ -95,6 +95,10 @@ std::uint32_t payloadCrc(const std::vector<std::uint8_t>& payload) {
   return io::crc32Of(payload.data(), payload.size());
 }
 
+io::JournalDurability journalDurability(const RunOptions& options) {
+  return options.journalSync ? io::JournalDurability::PowerLoss : io::JournalDurability::ProcessCrash;
+}
+
 OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header) {
   std::error_code error;
   std::filesystem::create_directories(options.outDir, error);
@@ -109,20 +113,20 @@ OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader&
         logWarn(path + ": dropped a torn last record (" + std::to_string(contents->tornBytes) +
                 " bytes); resuming from the last whole one");
       logInfo("resuming from " + path + " (" + std::to_string(contents->records.size()) + " records)");
-      io::JournalWriter writer = io::JournalWriter::resume(path, *contents);
+      io::JournalWriter writer = io::JournalWriter::resume(path, *contents, journalDurability(options));
       io::JournalHeader kept = contents->header;
       return OpenedJournal{std::move(writer), kept, std::move(contents)};
     }
     logWarn("--resume: no journal in " + options.outDir + " (" + path + "): the run had not started; starting afresh");
   }
-  return OpenedJournal{io::JournalWriter::create(path, header), header, std::nullopt};
+  return OpenedJournal{io::JournalWriter::create(path, header, journalDurability(options)), header, std::nullopt};
 }
 
 std::string journalCost(const io::JournalWriter& writer) {
   const std::vector<double>& ms = writer.appendMs();
   const Percentiles p = percentiles(ms);
   std::ostringstream out;
-  out << writer.appended() << " journal records, append+fdatasync p50 " << p.p50 << " ms, p99 " << p.p99 << " ms, total "
+  out << writer.appended() << " journal records, append p50 " << p.p50 << " ms, p99 " << p.p99 << " ms, total "
       << std::accumulate(ms.begin(), ms.end(), 0.0) << " ms";
   return out.str();
 }

@@ -40,6 +40,9 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   cli.add_flag("--resume", options.resume,
                "continue the run journaled in --out (killed, e.g. by SIGKILL) with the same scenario, --set, framework, "
                "seed and session");
+  cli.add_flag("--journal-sync", options.journalSync,
+               "make each journal record durable on disk (fdatasync) before going on: a --resume then also "
+               "survives a power loss or kernel crash, not only a killed process; costs a disk sync per step");
   cli.add_option("--session", options.session, "pair only with a peer started with the same --session NAME");
   cli.add_option("--wait-for-readers", options.waitForReaders,
                  "before the first step, wait (up to --handshake-timeout) until this program's data topic "

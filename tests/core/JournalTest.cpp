@@ -53,9 +53,14 @@ class JournalTest : public ::testing::Test {
   std::string path_;
 };
 
-TEST_F(JournalTest, ReadsBackWhatWasAppended) {
+// Both durabilities write the same bytes (PowerLoss only adds the syncs); the test runs each.
+class JournalDurabilityTest : public JournalTest, public ::testing::WithParamInterface<io::JournalDurability> {};
+INSTANTIATE_TEST_SUITE_P(BothDurabilities, JournalDurabilityTest,
+                         ::testing::Values(io::JournalDurability::ProcessCrash, io::JournalDurability::PowerLoss));
+
+TEST_P(JournalDurabilityTest, ReadsBackWhatWasAppended) {
   {
-    io::JournalWriter writer = io::JournalWriter::create(path_, header());
+    io::JournalWriter writer = io::JournalWriter::create(path_, header(), GetParam());
     for (int i = 1; i <= 5; ++i) writer.append(static_cast<std::uint8_t>(i), recordData(i));
     EXPECT_EQ(writer.appended(), 5);
     EXPECT_EQ(writer.appendMs().size(), 5u);

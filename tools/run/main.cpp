@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
   std::string scenario, framework = "as", outDir, domain, profile, logLevel = "info", session, security;
   int waitForReaders = 1;
   double handshakeTimeoutSeconds = 0, peerTimeoutSeconds = 0;
-  bool resume = false;
+  bool resume = false, journalSync = false;
   std::string seed = "1";
   double timeoutSeconds = 900;
   int viewPort = 0, viewStepMs = 0;
@@ -154,6 +154,9 @@ int main(int argc, char** argv) {
   cli.add_flag("--resume", resume,
                "continue the run in --out from the programs' journals (both killed, e.g. by SIGKILL or a reboot): "
                "the same scenario, --set, framework and seed; the session name is the journal's");
+  cli.add_flag("--journal-sync", journalSync,
+               "both programs make each journal record durable on disk (fdatasync): --resume then also survives a "
+               "power loss");
   cli.add_option("--wait-for-readers", waitForReaders,
                  "the Sensor waits until the abstraction topic has N readers before its first abstraction: the "
                  "Actor plus N-1 monitors or recorders");
@@ -195,6 +198,7 @@ int main(int argc, char** argv) {
       common.insert(common.end(), {"--peer-timeout", std::to_string(peerTimeoutSeconds)});
     }
     if (resume) common.push_back("--resume");
+    if (journalSync) common.push_back("--journal-sync");
     for (const std::string& o : overrides) common.insert(common.end(), {"--set", o});
     const fs::path binDir = fs::canonical("/proc/self/exe").parent_path();
     std::vector<std::string> sensorArgs = common, actorArgs = common;

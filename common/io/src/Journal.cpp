@@ -138,36 +138,43 @@ std::optional<std::string> journalMismatch(const JournalHeader& expected, const 
 
 // ---- JournalWriter ------------------------------------------------------------------------------
 
-JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header) {
+JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header, JournalDurability durability) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(path + ": cannot create the journal: " + errnoText());
-  JournalWriter writer(path, fd);
+  JournalWriter writer(path, fd, durability);
   std::vector<std::uint8_t> bytes(kMagic, kMagic + sizeof kMagic);
   const std::vector<std::uint8_t> record = frame(kJournalHeaderType, headerData(header));
   bytes.insert(bytes.end(), record.begin(), record.end());
   writer.writeAll(bytes);
-  // The new file's directory entry too, so that the journal survives more than a process crash.
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  const int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
+  if (durability == JournalDurability::PowerLoss) {
+    // The new file's directory entry too, so that the journal survives more than a process crash.
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    const int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+      ::fsync(dir);
+      ::close(dir);
+    }
   }
   return writer;
 }
 
-JournalWriter JournalWriter::resume(const std::string& path, const JournalContents& contents) {
+JournalWriter JournalWriter::resume(const std::string& path, const JournalContents& contents, JournalDurability durability) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error(path + ": cannot open the journal to append: " + errnoText());
-  JournalWriter writer(path, fd);
+  JournalWriter writer(path, fd, durability);
   if (::ftruncate(fd, static_cast<off_t>(contents.wholeBytes)) != 0 ||
-      ::lseek(fd, static_cast<off_t>(contents.wholeBytes), SEEK_SET) < 0 || ::fdatasync(fd) != 0)
+      ::lseek(fd, static_cast<off_t>(contents.wholeBytes), SEEK_SET) < 0 ||
+      (durability == JournalDurability::PowerLoss && ::fdatasync(fd) != 0))
     throw std::runtime_error(path + ": cannot cut the journal's torn tail: " + errnoText());
   return writer;
 }
 
 JournalWriter::JournalWriter(JournalWriter&& other) noexcept
-    : path_(std::move(other.path_)), fd_(other.fd_), appended_(other.appended_), appendMs_(std::move(other.appendMs_)) {
+    : path_(std::move(other.path_)),
+      fd_(other.fd_),
+      durability_(other.durability_),
+      appended_(other.appended_),
+      appendMs_(std::move(other.appendMs_)) {
   other.fd_ = -1;
 }
 
@@ -176,6 +183,7 @@ JournalWriter& JournalWriter::operator=(JournalWriter&& other) noexcept {
     if (fd_ >= 0) ::close(fd_);
     path_ = std::move(other.path_);
     fd_ = other.fd_;
+    durability_ = other.durability_;
     appended_ = other.appended_;
     appendMs_ = std::move(other.appendMs_);
     other.fd_ = -1;
@@ -195,7 +203,8 @@ void JournalWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
     if (n <= 0) throw std::runtime_error(path_ + ": cannot write the journal: " + errnoText());
     done += static_cast<std::size_t>(n);
   }
-  if (::fdatasync(fd_) != 0) throw std::runtime_error(path_ + ": cannot sync the journal: " + errnoText());
+  if (durability_ == JournalDurability::PowerLoss && ::fdatasync(fd_) != 0)
+    throw std::runtime_error(path_ + ": cannot sync the journal: " + errnoText());
 }
 
 void JournalWriter::append(std::uint8_t type, const std::vector<std::uint8_t>& data) {

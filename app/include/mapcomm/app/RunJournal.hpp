@@ -59,6 +59,9 @@ SensorAnsweredRecord decodeSensorAnsweredRecord(const io::JournalRecord& record,
 /// CRC-32 of a payload (as in SensorAnsweredRecord::payloadCrc).
 std::uint32_t payloadCrc(const std::vector<std::uint8_t>& payload);
 
+/// How durable each record is: --journal-sync asks for io::JournalDurability::PowerLoss.
+io::JournalDurability journalDurability(const RunOptions& options);
+
 /// A journal opened by openRunJournal.
 struct OpenedJournal {
   io::JournalWriter writer;
@@ -74,7 +77,8 @@ struct OpenedJournal {
 /// unreadable or corrupt one.
 OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header);
 
-/// "N records, append+fdatasync p50 X ms, p99 Y ms, total Z ms": the journal's cost, for the log.
+/// "N records, append p50 X ms, p99 Y ms, total Z ms" (append: write, and fdatasync with
+/// --journal-sync): the journal's cost, for the log.
 std::string journalCost(const io::JournalWriter& writer);
 
 }  // namespace mapcomm::app

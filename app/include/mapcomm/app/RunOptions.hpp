@@ -27,6 +27,7 @@ struct RunOptions {
   double handshakeTimeoutSeconds = 30.0;  // how long to wait for the peer's hello
   double peerTimeoutSeconds = 30.0;       // how long the surviving side waits for its peer (1..3600 s)
   bool resume = false;                    // --resume: continue the run journaled in outDir
+  bool journalSync = false;               // --journal-sync: fdatasync each journal record (power loss)
   std::string session;                    // --session NAME: pair only with a peer of that name
   int waitForReaders = 1;                 // readers each data writer waits for before the run
   int viewPort = 0;                       // Actor: --view PORT serves the live view; 0: none

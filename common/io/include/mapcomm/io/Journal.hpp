@@ -1,8 +1,9 @@
 #pragma once
 // A crash-consistent, append-only journal file (docs/protocol.md, "Restart"): a header record that
-// names the run, then one record per event, each made durable (write + fdatasync) before append()
-// returns. A process killed at any instant leaves a file whose records are all whole except,
-// possibly, a torn last one, which reading detects (length and CRC-32) and drops.
+// names the run, then one record per event, each written in one write(2) before append() returns
+// (and synced to the disk with fdatasync for JournalDurability::PowerLoss). A process killed at
+// any instant leaves a file whose records are all whole except, possibly, a torn last one, which
+// reading detects (length and CRC-32) and drops.
 //
 // File layout, all integers little-endian:
 //   magic      8 bytes  "MCJRNL01"
@@ -58,15 +59,24 @@ std::optional<JournalContents> readJournal(const std::string& path);
 /// values; nothing if they agree. The nonce is not compared.
 std::optional<std::string> journalMismatch(const JournalHeader& expected, const JournalHeader& found);
 
+/// What a journal record survives once append() has returned.
+enum class JournalDurability {
+  ProcessCrash,  // write(2): in the kernel's page cache; survives SIGKILL and any crash of the process
+  PowerLoss,     // write(2) then fdatasync(2): on the disk; also survives a kernel crash or power loss
+};
+
 /// Appends records to a journal file. Not copyable; closes the file when destroyed.
 class JournalWriter {
  public:
-  /// Creates `path` (replacing any file there) holding the magic and `header`, durable on return.
-  /// Throws std::runtime_error naming the file on any I/O error.
-  static JournalWriter create(const std::string& path, const JournalHeader& header);
+  /// Creates `path` (replacing any file there) holding the magic and `header`, durable on return
+  /// as `durability` says (PowerLoss also syncs the folder's entry). Throws std::runtime_error
+  /// naming the file on any I/O error.
+  static JournalWriter create(const std::string& path, const JournalHeader& header,
+                              JournalDurability durability = JournalDurability::ProcessCrash);
   /// Opens the existing journal `path` (read by readJournal) for appending: the file is cut to
   /// `contents.wholeBytes`, dropping a torn tail. Throws std::runtime_error naming the file.
-  static JournalWriter resume(const std::string& path, const JournalContents& contents);
+  static JournalWriter resume(const std::string& path, const JournalContents& contents,
+                              JournalDurability durability = JournalDurability::ProcessCrash);
 
   JournalWriter(JournalWriter&& other) noexcept;
   JournalWriter& operator=(JournalWriter&& other) noexcept;
@@ -74,7 +84,7 @@ class JournalWriter {
   JournalWriter& operator=(const JournalWriter&) = delete;
   ~JournalWriter();
 
-  /// Appends one record (type 1..255) and returns once it is on disk (write, then fdatasync).
+  /// Appends one record (type 1..255) in one write(2), then fdatasync(2) for PowerLoss.
   /// Throws std::runtime_error naming the file if the write or the sync fails, and
   /// std::invalid_argument for type 0 or a record above kJournalMaxRecordBytes.
   void append(std::uint8_t type, const std::vector<std::uint8_t>& data);
@@ -84,11 +94,13 @@ class JournalWriter {
   const std::vector<double>& appendMs() const { return appendMs_; }  // wall time of each append, ms
 
  private:
-  JournalWriter(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  JournalWriter(std::string path, int fd, JournalDurability durability)
+      : path_(std::move(path)), fd_(fd), durability_(durability) {}
   void writeAll(const std::vector<std::uint8_t>& bytes);
 
   std::string path_;
   int fd_ = -1;
+  JournalDurability durability_ = JournalDurability::ProcessCrash;
   int appended_ = 0;
   std::vector<double> appendMs_;
 };
