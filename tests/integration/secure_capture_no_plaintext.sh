@@ -9,19 +9,7 @@ source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
 [ "$(id -u)" = 0 ] && command -v dumpcap > /dev/null || { echo "SKIP: needs root and dumpcap"; exit 77; }
 "$SOURCE/scripts/make-security" "$WORK/sec" > /dev/null || fail "make-security"
-first=$(( 7400 + 250 * DOMAIN ))
-capture() {  # name, mapcomm-run flags...
-  local name=$1; shift
-  dumpcap -q -i lo -f "udp portrange $first-$(( first + 249 ))" -P -w "$WORK/$name.pcap" > "$WORK/$name.dumpcap.log" 2>&1 &
-  local pid=$!
-  for _ in $(seq 50); do [ -s "$WORK/$name.pcap" ] && break; sleep 0.1; done
-  [ -s "$WORK/$name.pcap" ] || { cat "$WORK/$name.dumpcap.log"; fail "dumpcap did not start"; }
-  timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed 5 --out "$WORK/$name" "$@" > "$WORK/$name.log" ||
-    { kill -INT $pid; cat "$WORK/$name.log"; fail "$name run"; }
-  sleep 0.5
-  kill -INT $pid
-  wait $pid || true
-}
+capture() { capture_run "$1" 5 "${@:2}"; }  # name, mapcomm-run flags...
 capture plain
 capture secured --security "$WORK/sec"
 python3 "$SOURCE/tests/integration/rtps_capture.py" samples "$WORK/plain.pcap" > "$WORK/samples.hex"
