@@ -118,7 +118,9 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
                                      "), got " + formatNumber(s.planner.epsilon));
   if (!(s.planner.a >= 0.0)) reject(s, "planner.a", "must be >= 0");
   if (s.bits.value < 1 || s.bits.value > 16) reject(s, "bits.value", "must be in [1, 16]");
-  codebook.checkIndexBits(s.bits.index, s.templatesFile + " (bits.index)");
+  // Errors name the scenario file: bits.index is its key (found by tests/fuzz/scenario_yaml).
+  if (s.bits.index < 0 || s.bits.index > 16) reject(s, "bits.index", "must be in [0, 16], got " + std::to_string(s.bits.index));
+  codebook.checkIndexBits(s.bits.index, s.sourceFile + " (bits.index, codebook " + s.templatesFile + ")");
   if (codebook.fullResolutionIndex() < 0)
     reject(s, "templates", "codebook " + s.templatesFile + " needs a full-resolution template (all '#') for FI");
   if (s.decoder != "kalman" && s.decoder != "kalman-envelope" && s.decoder != "qp")
