@@ -23,7 +23,15 @@ outsider() {  # name, extra sensor flags...
   echo "$name: the Actor ran uninformed, the Sensor found no Actor"
 }
 outsider no-keys
+# Under LeakSanitizer (scripts/test --sanitize): Fast DDS's failed handshakes leak inside OpenSSL
+# (tests/sanitizers/lsan-failed-handshake.supp), for this run only.
+saved_lsan=${LSAN_OPTIONS-}
+if [ -n "$saved_lsan" ]; then
+  cat "$SOURCE/tests/sanitizers/lsan.supp" "$SOURCE/tests/sanitizers/lsan-failed-handshake.supp" > "$WORK/lsan.supp"
+  export LSAN_OPTIONS="$saved_lsan:suppressions=$WORK/lsan.supp"
+fi
 outsider other-ca --security "$WORK/other"
+[ -z "$saved_lsan" ] || export LSAN_OPTIONS="$saved_lsan"
 # Access control: an Actor started with the Sensor's identity and permissions (valid, signed by the
 # right CA) may not create the Actor's endpoints: Fast DDS refuses them, the program exits 2.
 mkdir "$WORK/impostor"
