@@ -36,9 +36,11 @@ sensor_rc=$(term_after "$WORK/sensor.log" 1 timeout 60 "$BIN/mapcomm-sensor" --s
 [ $sensor_rc = 130 ] || fail "sensor exit $sensor_rc, expected 130"
 [ -f "$WORK/s/sensor_summary.json" ] || fail "sensor results missing"
 echo "both stopped cleanly; actor after 6 steps"
-# mapcomm-simulate, stopped during the Mars run (188 steps, seconds long): the steps so far.
+# mapcomm-simulate, stopped during the Mars run: the steps so far. With the Kalman decoder the
+# whole run takes about 1 s on an idle machine, so the QP decoder (tens of ms a step, 2 minutes
+# in all) keeps the run going when the signal comes.
 MARS=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/mars/scenario.yaml
-sim_rc=$(term_after "$WORK/sim.log" 1 "$BIN/mapcomm-simulate" "$MARS" --framework as --out "$WORK/sim")
+sim_rc=$(term_after "$WORK/sim.log" 1 "$BIN/mapcomm-simulate" "$MARS" --framework as --set decoder=qp --out "$WORK/sim")
 cat "$WORK/sim.log"
 [ $sim_rc = 130 ] || fail "simulate exit $sim_rc, expected 130"
 [ "$(json "$WORK/sim/summary.json" reached_goal)" = "False" ] || fail "simulate: reached_goal should be false"
