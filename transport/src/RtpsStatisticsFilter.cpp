@@ -53,12 +53,20 @@ bool walk(const std::uint8_t* buffer, std::size_t length, Visit&& visit) {
 }  // namespace
 
 RtpsScan scanRtpsMessage(const std::uint8_t* buffer, std::size_t length) {
+  constexpr std::uint8_t kData = 0x15;
+  // DATA body: extraFlags (2), octetsToInlineQos (2), readerEntityId (4), writerEntityId (4), ...
+  constexpr std::size_t kWriterIdOffset = kSubmessageHeaderSize + 8;
+  constexpr std::uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
   RtpsScan scan;
   const bool ok = walk(buffer, length, [&](std::uint8_t id, Span span) {
     ++scan.submessages;
     if (id == kStatisticsSubmessageId) {
       ++scan.statistics;
       scan.statisticsBytes += span.end - span.begin;
+    }
+    if (id == kData && span.end - span.begin >= kWriterIdOffset + 4 &&
+        std::memcmp(buffer + span.begin + kWriterIdOffset, kSpdpWriter, 4) == 0) {
+      scan.participantAnnouncement = true;
     }
   });
   if (!ok) {
@@ -95,18 +103,7 @@ bool lowLevelTransportWouldOverwrite(const std::uint8_t* buffer, std::size_t len
 }
 
 bool isParticipantAnnouncement(const std::uint8_t* buffer, std::size_t length) {
-  constexpr std::uint8_t kData = 0x15;
-  // DATA body: extraFlags (2), octetsToInlineQos (2), readerEntityId (4), writerEntityId (4), ...
-  constexpr std::size_t kWriterIdOffset = kSubmessageHeaderSize + 8;
-  constexpr std::uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
-  bool found = false;
-  const bool ok = walk(buffer, length, [&](std::uint8_t id, Span span) {
-    if (id == kData && span.end - span.begin >= kWriterIdOffset + 4 &&
-        std::memcmp(buffer + span.begin + kWriterIdOffset, kSpdpWriter, 4) == 0) {
-      found = true;
-    }
-  });
-  return ok && found;
+  return scanRtpsMessage(buffer, length).participantAnnouncement;
 }
 
 }  // namespace mapcomm::transport

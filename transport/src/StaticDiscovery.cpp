@@ -4,27 +4,13 @@
 #include <sstream>
 
 #include "DdsSessionImpl.hpp"
+#include "mapcomm/core/GridMap.hpp"
 
 namespace mapcomm::transport {
 
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
-
-std::string escapeXml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 const char* reliabilityName(fdds::ReliabilityQosPolicyKind kind) {
   return kind == fdds::RELIABLE_RELIABILITY_QOS ? "RELIABLE_RELIABILITY_QOS" : "BEST_EFFORT_RELIABILITY_QOS";
@@ -56,16 +42,16 @@ std::string staticDiscoveryXml(const std::vector<StaticEndpoint>& endpoints, con
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"utf-8\"?><staticdiscovery>";
   for (const auto& [name, list] : byParticipant) {
-    xml << "<participant><name>" << escapeXml(name) << "</name>";
+    xml << "<participant><name>" << escapeMarkup(name) << "</name>";
     for (const StaticEndpoint* e : list) {
       const char* tag = e->writer ? "writer" : "reader";
       xml << '<' << tag << "><userId>" << staticEndpointId(e->role, e->topic, e->writer) << "</userId>"
           << "<topicName>" << topicName(e->topic) << "</topicName>"
-          << "<topicDataType>" << escapeXml(e->typeName) << "</topicDataType>"
+          << "<topicDataType>" << escapeMarkup(e->typeName) << "</topicDataType>"
           << "<topicKind>NO_KEY</topicKind>"
           << "<reliabilityQos>" << reliabilityName(e->reliability) << "</reliabilityQos>"
           << "<durabilityQos>" << durabilityName(e->durability) << "</durabilityQos>";
-      if (!partition.empty()) xml << "<partitionQos>" << escapeXml(partition) << "</partitionQos>";
+      if (!partition.empty()) xml << "<partitionQos>" << escapeMarkup(partition) << "</partitionQos>";
       xml << "</" << tag << '>';
     }
     xml << "</participant>";

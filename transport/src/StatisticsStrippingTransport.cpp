@@ -34,7 +34,9 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
                                         eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsBegin,
                                         eprosima::fastrtps::rtps::LocatorsIterator* destinationLocatorsEnd,
                                         const std::chrono::steady_clock::time_point& timeout) {
-  if (descriptor_.skipFirstAnnouncement && !announced_.load() && isParticipantAnnouncement(sendBuffer, sendBufferSize) &&
+  // One walk of the submessages per datagram: what the three decisions below need.
+  const RtpsScan scan = scanRtpsMessage(sendBuffer, sendBufferSize);
+  if (descriptor_.skipFirstAnnouncement && !announced_.load() && scan.participantAnnouncement &&
       !announced_.exchange(true)) {
     return true;  // not sent: see skipFirstAnnouncement() in the header
   }
@@ -43,7 +45,7 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
   // readers do receive its other messages through these ports.
   thread_local std::vector<eprosima::fastrtps::rtps::Locator_t> destinations;
   std::optional<frtps::Locators> begin, end;
-  if (isParticipantAnnouncement(sendBuffer, sendBufferSize)) {
+  if (scan.participantAnnouncement) {
     destinations.clear();
     {
       std::lock_guard<std::mutex> lock(portsMutex_);
@@ -59,7 +61,6 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
     destinationLocatorsEnd = &*end;
   }
 
-  const RtpsScan scan = scanRtpsMessage(sendBuffer, sendBufferSize);
   if (scan.wellFormed && scan.statistics > 0) {
     // The buffer belongs to the caller (and is const): strip a copy. send() runs on several
     // threads at once (writers, the event thread), hence one buffer per thread.

@@ -24,6 +24,21 @@ std::vector<std::string> splitFields(const std::string& text, char separator) {
   return fields;
 }
 
+std::string escapeMarkup(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 std::vector<int> windowCells(const GridShape& grid, const WindowShape& window, const Cell& centre) {
   std::vector<int> cells;
   cells.reserve(static_cast<std::size_t>(window.cellCount()));

@@ -4,24 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "mapcomm/core/GridMap.hpp"
+
 namespace mapcomm::io {
 namespace {
 
 constexpr int kChartWidth = 720, kChartHeight = 220, kMarginLeft = 64, kMarginBottom = 34, kMarginTop = 26;
-
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string number(double value, int decimals = 3) {
   char buffer[64];
@@ -36,7 +24,7 @@ std::string stepChartSvg(const std::string& title, const std::vector<double>& va
   const double barWidth = values.empty() ? 1.0 : static_cast<double>(plotWidth) / static_cast<double>(values.size());
   std::ostringstream svg;
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kChartWidth << "' height='" << kChartHeight << "'>"
-      << "<text x='" << kMarginLeft << "' y='16' font-size='14'>" << escapeHtml(title) << "</text>"
+      << "<text x='" << kMarginLeft << "' y='16' font-size='14'>" << escapeMarkup(title) << "</text>"
       << "<line x1='" << kMarginLeft << "' y1='" << kMarginTop + plotHeight << "' x2='" << kMarginLeft + plotWidth << "' y2='"
       << kMarginTop + plotHeight << "' stroke='#444'/>"
       << "<line x1='" << kMarginLeft << "' y1='" << kMarginTop << "' x2='" << kMarginLeft << "' y2='" << kMarginTop + plotHeight
@@ -67,7 +55,7 @@ std::string templateHistogramSvg(const std::vector<int>& counts, const std::vect
     std::string label = std::to_string(t) + (t < names.size() ? " " + names[t] : "");
     if (label.size() > 48) label = label.substr(0, 46) + "...";
     const double w = (width - labelWidth - 50) * static_cast<double>(counts[t]) / maximum;
-    svg << "<text x='0' y='" << y + 14 << "' font-size='12'>" << escapeHtml(label) << "</text>"
+    svg << "<text x='0' y='" << y + 14 << "' font-size='12'>" << escapeMarkup(label) << "</text>"
         << "<rect x='" << labelWidth << "' y='" << y + 3 << "' width='" << number(w, 1) << "' height='" << rowHeight - 6
         << "' fill='#d9534f'/><text x='" << number(labelWidth + w + 6, 1) << "' y='" << y + 14 << "' font-size='12'>"
         << counts[t] << "</text>";
@@ -111,12 +99,12 @@ std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_
   }
   const std::string title = "mapcomm run: " + output.scenarioName + ", " + s.framework + ", seed " + std::to_string(s.seed);
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << escapeHtml(title) << "</title>\n"
+  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << escapeMarkup(title) << "</title>\n"
        << "<style>body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse}"
           "td,th{border:1px solid #ccc;padding:3px 10px;text-align:left}section{margin:22px 0}</style></head><body>\n"
-       << "<h1>" << escapeHtml(title) << "</h1>\n<section><h2>Summary</h2><table>\n";
+       << "<h1>" << escapeMarkup(title) << "</h1>\n<section><h2>Summary</h2><table>\n";
   auto row = [&](const std::string& key, const std::string& value) {
-    html << "<tr><th>" << escapeHtml(key) << "</th><td>" << escapeHtml(value) << "</td></tr>\n";
+    html << "<tr><th>" << escapeMarkup(key) << "</th><td>" << escapeMarkup(value) << "</td></tr>\n";
   };
   row("scenario", output.scenarioName);
   if (!output.source.scenarioFile.empty()) row("scenario file", output.source.scenarioFile);

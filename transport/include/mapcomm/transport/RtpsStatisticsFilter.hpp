@@ -36,6 +36,7 @@ struct RtpsScan {
   std::size_t submessages = 0;        ///< number of submessages (if wellFormed)
   std::size_t statistics = 0;         ///< of which 0x80 statistics submessages (if wellFormed)
   std::size_t statisticsBytes = 0;    ///< their total size, headers included (if wellFormed)
+  bool participantAnnouncement = false;  ///< carries an SPDP DATA(p) (isParticipantAnnouncement)
 };
 
 /// Walks the submessage chain of `buffer[0, length)` without changing it. A buffer that does not

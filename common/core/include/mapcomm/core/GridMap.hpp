@@ -24,6 +24,9 @@ std::string formatNumber(double value);
 /// The fields of `text` between the separators: n separators give n + 1 fields, so "a,,b," is
 /// "a", "", "b", "" and "" is one empty field (a CSV line, a dotted key, a list argument).
 std::vector<std::string> splitFields(const std::string& text, char separator);
+/// `text` with & < > " ' replaced by their XML / HTML entities, for element text and quoted
+/// attribute values (the run report's HTML and SVG, the static discovery document).
+std::string escapeMarkup(const std::string& text);
 
 /// Map size and index arithmetic. Cheap to copy.
 struct GridShape {
