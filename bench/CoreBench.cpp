@@ -168,7 +168,7 @@ struct ScaledMars {
   double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
   double hashMs = 0.0;  // the hash of the map's values alone
 };
-ScaledMars loadScaledMars(int k, int maxSteps, bool envelope) {
+ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
   const io::LoadedScenario mars = io::loadScenario(kMars);
   const GridShape small = mars.map.shape();
   const GridShape big{small.rows * k, small.cols * k};
@@ -194,6 +194,7 @@ ScaledMars loadScaledMars(int k, int maxSteps, bool envelope) {
       "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
       "actor.max_steps=" + std::to_string(maxSteps),
       std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman"),
+      std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra"),
   };
   ScaledMars out;
   auto start = std::chrono::steady_clock::now();
@@ -222,24 +223,25 @@ void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProce
 
 // 1024 x 1024 (k = 4), the whole run. range(0): 1 for the envelope factorisation of M
 // (decoder: kalman-envelope), 0 for the default (sparse LDL^T refactorised when M changed).
+// range(1): 1 for planner.ties: cost-to-go, 0 for the default (PathPlanner's path).
 void Map1024AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(4, 0, state.range(0) != 0);
+  const ScaledMars mars = loadScaledMars(4, 0, state.range(0) != 0, state.range(1) != 0);
   CpuTimedRun run;
   for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
   reportScaled(state, mars, run.result);
   reportCpu(state, run);
 }
-BENCHMARK(Map1024AS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Map1024AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// 4096 x 4096 (k = 16), the first 1500 Actor steps; range(0) as Map1024AS's.
+// 4096 x 4096 (k = 16), the first 1500 Actor steps; range(0) and range(1) as Map1024AS's.
 void Map4096AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(16, 1500, state.range(0) != 0);
+  const ScaledMars mars = loadScaledMars(16, 1500, state.range(0) != 0, state.range(1) != 0);
   CpuTimedRun run;
   for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
   reportScaled(state, mars, run.result);
   reportCpu(state, run);
 }
-BENCHMARK(Map4096AS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Map4096AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
 // the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its

@@ -29,12 +29,15 @@ void expectValidPath(const GridShape& grid, const std::vector<double>& estimate,
 }
 
 // One random mission on a grid of sides in [minSide, maxSide]; `draw` gives a new estimate.
+// With PlannerTies::Dijkstra the path must be PathPlanner's and the cost bit-equal; with CostToGo
+// any valid path whose cost equals PathPlanner's to rounding. `a` is the movement penalty.
 template <class Draw>
-void runMission(std::uint64_t seed, int minSide, int maxSide, double prior, Draw draw) {
+void runMission(std::uint64_t seed, int minSide, int maxSide, double prior, Draw draw,
+                PlannerTies ties = PlannerTies::Dijkstra, double a = 0.025) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> size(minSide, maxSide);
   const GridShape grid{size(rng), size(rng)};
-  const PlannerParams params{0.5, 0.025};
+  const PlannerParams params{0.5, a, ties};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> estimate(static_cast<std::size_t>(grid.cellCount()), prior);
   IncrementalPlanner planner(grid, params, prior);
@@ -61,8 +64,12 @@ void runMission(std::uint64_t seed, int minSide, int maxSide, double prior, Draw
     const PlanResult expected = reference.plan(estimate, grid.cellAt(start), grid.cellAt(goal));
     ASSERT_EQ(expected.status, PlanStatus::Found);
     expectValidPath(grid, estimate, params, got, start, goal);
-    ASSERT_EQ(got.path, expected.path);
-    ASSERT_EQ(got.cost, expected.cost);
+    if (ties == PlannerTies::Dijkstra) {
+      ASSERT_EQ(got.path, expected.path);
+      ASSERT_EQ(got.cost, expected.cost);
+    } else {
+      ASSERT_NEAR(got.cost, expected.cost, 1e-9 * std::max(1.0, expected.cost));
+    }
     if (got.path.size() > 1) start = got.path[1];  // the Actor's move along its plan
   }
 }
@@ -84,6 +91,44 @@ TEST(IncrementalPlannerTest, PathOfFreshDijkstraAmongManyEqualCostPaths) {
     SCOPED_TRACE(testing::seedMessage(seed));
     runMission(seed, 10, 45, seed % 2 == 0 ? 0.1 : 0.0, [&](std::mt19937_64& rng) { return levels[level(rng)]; });
   }
+}
+
+TEST(IncrementalPlannerTest, PathOfFreshDijkstraWithoutMovementPenalty) {
+  // a = 0 (allowed: planner.a >= 0): zero-estimate cells cost nothing, so distances tie along
+  // paths and PathPlanner takes equal distances off its queue out of index order.
+  const double levels[4] = {0.0, 0.1, 0.3, 0.7};
+  std::uniform_int_distribution<int> level(0, 3);
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(testing::seedMessage(seed));
+    runMission(seed, 5, 30, 0.0, [&](std::mt19937_64& rng) { return levels[level(rng)]; }, PlannerTies::Dijkstra, 0.0);
+  }
+}
+
+TEST(IncrementalPlannerTest, CostToGoTiesGiveFreshDijkstrasCostAtEveryStep) {
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  const double levels[4] = {0.0, 0.1, 0.3, 0.7};
+  std::uniform_int_distribution<int> level(0, 3);
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE(testing::seedMessage(seed));
+    runMission(seed, 2, 28, 0.2, [&](std::mt19937_64& rng) { return value(rng); }, PlannerTies::CostToGo);
+    runMission(seed, 10, 45, 0.0, [&](std::mt19937_64& rng) { return levels[level(rng)]; }, PlannerTies::CostToGo);
+    // a = 0: zero-estimate cells cost nothing, g has flat steps, the descent hands over.
+    runMission(seed, 10, 30, 0.0, [&](std::mt19937_64& rng) { return levels[level(rng)]; }, PlannerTies::CostToGo, 0.0);
+  }
+}
+
+TEST(IncrementalPlannerTest, CostToGoTiesSkipTheForwardSearch) {
+  // A uniform map: every monotone path ties. Dijkstra's tie rule explores the whole rectangle
+  // between start and goal forwards; cost-to-go descends g along one path.
+  const GridShape grid{60, 80};
+  const Cell start{5, 3}, goal{50, 70};
+  IncrementalPlanner dijkstra(grid, PlannerParams{0.5, 0.025, PlannerTies::Dijkstra}, 0.2);
+  IncrementalPlanner descent(grid, PlannerParams{0.5, 0.025, PlannerTies::CostToGo}, 0.2);
+  const PlanResult a = dijkstra.plan(start, goal), b = descent.plan(start, goal);
+  EXPECT_EQ(b.path.size(), a.path.size());
+  EXPECT_NEAR(b.cost, a.cost, 1e-12);
+  EXPECT_GT(dijkstra.lastForwardExpansions(), (goal.row - start.row) * (goal.col - start.col) / 2);
+  EXPECT_EQ(descent.lastForwardExpansions(), 0);
 }
 
 TEST(IncrementalPlannerTest, SameInputsSamePaths) {

@@ -37,6 +37,11 @@ TEST_F(ScenarioLoaderTest, LoadsAndAppliesOverrides) {
   EXPECT_EQ(b.scenario.actor.start, (Cell{31, 5}));
   EXPECT_NE(a.hash, b.hash);
   EXPECT_EQ(a.hash, io::loadScenario(path).hash);
+  // planner.ties: its default keeps the hash of scenarios written before the key existed.
+  EXPECT_EQ(io::loadScenario(path, {"planner.ties=dijkstra"}).hash, a.hash);
+  const io::LoadedScenario c = io::loadScenario(path, {"planner.ties=cost-to-go"});
+  EXPECT_EQ(c.scenario.planner.ties, PlannerTies::CostToGo);
+  EXPECT_NE(c.hash, a.hash);
 }
 
 TEST_F(ScenarioLoaderTest, BadInputNamesTheKey) {
@@ -56,6 +61,8 @@ TEST_F(ScenarioLoaderTest, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("", {"templates=/nonexistent.txt"}).find("/nonexistent.txt"), std::string::npos);
   EXPECT_NE(errorOf("", {"bits.index=3"}).find("2^bits.index"), std::string::npos);
   EXPECT_NE(errorOf("", {"noequals"}).find("key=value"), std::string::npos);
+  EXPECT_NE(errorOf("", {"planner.ties=fastest"}).find("planner.ties must be 'dijkstra' or 'cost-to-go', got 'fastest'"),
+            std::string::npos);
 }
 
 // Regressions found by tests/fuzz/scenario_yaml: both used to escape without naming the file, the

@@ -19,6 +19,7 @@ IncrementalPlanner::IncrementalPlanner(GridShape grid, PlannerParams params, dou
       position_(static_cast<std::size_t>(grid.cellCount()), -1),
       changedFlag_(static_cast<std::size_t>(grid.cellCount()), 0),
       forward_(static_cast<std::size_t>(grid.cellCount()), 0.0),
+      parent_(static_cast<std::size_t>(grid.cellCount()), -1),
       forwardSeen_(static_cast<std::size_t>(grid.cellCount()), 0u) {}
 
 void IncrementalPlanner::setEstimate(int cell, double estimate) {
@@ -220,11 +221,50 @@ PlanResult IncrementalPlanner::plan(const Cell& start, const Cell& goal) {
   }
   computeShortestPath();
   PlanResult result;
-  if (forwardPath(target, true, result)) return result;
-  // Not expected (the tests never see it): a tie the guided search could not resolve. The
-  // unguided search is PathPlanner's Dijkstra itself.
+  if (params_.ties == PlannerTies::CostToGo && descendPath(target, result)) return result;
+  // The guided search's read-back rule needs every cell to cost more than 0 (a > 0): zero-cost
+  // cells let PathPlanner take equal distances off its queue out of index order.
+  if (params_.a > 0.0 && forwardPath(target, true, result)) return result;
+  // a = 0, or (not expected: the tests never see it) a tie the guided search could not
+  // resolve. The unguided search is PathPlanner's Dijkstra itself, step for step.
   if (!forwardPath(target, false, result)) throw std::logic_error("planner: no path read off a complete search");
   return result;
+}
+
+bool IncrementalPlanner::descendPath(int target, PlanResult& result) {
+  result = PlanResult{};
+  if (g_[static_cast<std::size_t>(start_)] == kInfinity) return false;
+  // Every cell of an optimal path has a key no greater than the start's, so the backward search
+  // left it consistent: g is exact along the way down. g falls strictly with every step when
+  // every cell costs more than 0 (a > 0); a flat step (a = 0 and a zero estimate) or a dead end
+  // hands over to the forward search.
+  std::vector<int>& path = result.path;
+  path.push_back(start_);
+  double cost = 0.0;
+  for (int v = start_; v != target;) {
+    int next[4];
+    const int n = neighbours(v, next);
+    int chosen = -1;
+    double least = kInfinity;
+    for (int i = 0; i < n; ++i) {
+      const std::size_t us = static_cast<std::size_t>(next[i]);
+      const double toGo = cost_[us] + g_[us];
+      if (toGo < least || (toGo == least && next[i] < chosen)) {
+        least = toGo;
+        chosen = next[i];
+      }
+    }
+    if (chosen < 0 || least == kInfinity || !(g_[static_cast<std::size_t>(chosen)] < g_[static_cast<std::size_t>(v)])) {
+      result = PlanResult{};
+      return false;
+    }
+    cost += cost_[static_cast<std::size_t>(chosen)];  // summed from the start, as PathPlanner does
+    path.push_back(chosen);
+    v = chosen;
+  }
+  result.status = PlanStatus::Found;
+  result.cost = cost;
+  return true;
 }
 
 bool IncrementalPlanner::forwardPath(int target, bool guided, PlanResult& result) {
@@ -276,6 +316,7 @@ bool IncrementalPlanner::forwardPath(int target, bool guided, PlanResult& result
       if (!seen(v) || candidate < forward_[vs]) {
         forwardSeen_[vs] = forwardStamp_;
         forward_[vs] = candidate;
+        parent_[vs] = top.cell;
         const double h = bound(v);
         if (h != kInfinity) {
           forwardHeap_.push_back(ForwardEntry{candidate + h, candidate, v});
@@ -285,9 +326,18 @@ bool IncrementalPlanner::forwardPath(int target, bool guided, PlanResult& result
     }
   }
   if (best == kInfinity) return false;
+  std::vector<int>& path = result.path;
+  if (!guided) {
+    // The unguided search made PathPlanner's very pushes and pops: its parents are PathPlanner's.
+    for (int v = target; v != start_; v = parent_[static_cast<std::size_t>(v)]) path.push_back(v);
+    path.push_back(start_);
+    std::reverse(path.begin(), path.end());
+    result.status = PlanStatus::Found;
+    result.cost = best;
+    return true;
+  }
   // PathPlanner's predecessor of v: of the neighbours u with d(u) + c(v) == d(v), the first it
   // took off its queue, i.e. the least (d(u), u). Read back from the goal.
-  std::vector<int>& path = result.path;
   path.push_back(target);
   for (int v = target; v != start_;) {
     const std::size_t vs = static_cast<std::size_t>(v);

@@ -43,6 +43,7 @@ const std::vector<std::string> kKeys = {
     "channel.resend",
     "planner.epsilon",
     "planner.a",
+    "planner.ties",
     "prior.mean",
     "encoder.sigma",
     "encoder.lambda_per_cell",
@@ -158,7 +159,8 @@ std::string canonical(const Scenario& s) {
       << " " << s.sensor.path.laneDirection << " " << s.sensor.path.shiftDirection << " " << s.sensor.path.laneLength << " "
       << s.sensor.path.laneSpacing << "\n"
       << "channel " << s.channel.noiseVariance << "\n"
-      << "planner " << s.planner.epsilon << " " << s.planner.a << " prior " << s.priorMean << "\n"
+      << "planner " << s.planner.epsilon << " " << s.planner.a << " prior " << s.priorMean
+      << (s.planner.ties == PlannerTies::CostToGo ? " ties cost-to-go" : "") << "\n"
       << "encoder " << s.encoder.sigma << " " << s.encoder.lambdaPerCell << " bits " << s.bits.value << " " << s.bits.index
       << " decoder " << s.decoder << " asw " << s.encoder.maxInterval << " " << s.encoder.messageBits << "\n";
   return out.str();
@@ -220,6 +222,10 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   s.channel.resendSeconds = get<double>(root, "channel.resend", s.channel.resendSeconds, path, "a number (seconds)");
   s.planner.epsilon = get<double>(root, "planner.epsilon", s.planner.epsilon, path, "a number");
   s.planner.a = get<double>(root, "planner.a", s.planner.a, path, "a number");
+  const std::string ties = get<std::string>(root, "planner.ties", "dijkstra", path, "'dijkstra' or 'cost-to-go'");
+  if (ties != "dijkstra" && ties != "cost-to-go")
+    throw std::invalid_argument(path + ": planner.ties must be 'dijkstra' or 'cost-to-go', got '" + ties + "'");
+  s.planner.ties = ties == "cost-to-go" ? PlannerTies::CostToGo : PlannerTies::Dijkstra;
   s.priorMean = get<double>(root, "prior.mean", s.priorMean, path, "a number");
   s.encoder.sigma = get<double>(root, "encoder.sigma", s.encoder.sigma, path, "a number (cells)");
   s.encoder.lambdaPerCell = get<double>(root, "encoder.lambda_per_cell", s.encoder.lambdaPerCell, path, "a number");

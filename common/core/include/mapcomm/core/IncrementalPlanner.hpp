@@ -19,6 +19,9 @@
 // PathPlanner's queue would have taken. The cost reported is PathPlanner's d(goal). Should the
 // guided search ever fail to read a path back, an unguided one (PathPlanner's Dijkstra) does.
 // A goal move discards the backward search and starts a new one from the new goal.
+// With PlannerTies::CostToGo (planner.ties: cost-to-go) the forward search is skipped: the path
+// descends g from the start, one of the equal-cost paths, not necessarily PathPlanner's; its
+// cost equals PathPlanner's up to the rounding of the sums.
 #include <cstdint>
 #include <vector>
 
@@ -41,9 +44,9 @@ class IncrementalPlanner {
   PlanResult plan(const Cell& start, const Cell& goal);
 
   /// Bytes held per map cell (g, rhs, vertex cost, queue position, a flag, the forward
-  /// search's distance and stamp); the queues' entries come on top.
+  /// search's distance, parent and stamp); the queues' entries come on top.
   static constexpr int bytesPerCell() {
-    return 3 * sizeof(double) + sizeof(int) + sizeof(char) + sizeof(double) + sizeof(unsigned);
+    return 3 * sizeof(double) + sizeof(int) + sizeof(char) + sizeof(double) + sizeof(int) + sizeof(unsigned);
   }
   /// Vertices expanded by the last plan() (for benchmarks).
   long long lastExpansions() const { return lastExpansions_; }
@@ -71,6 +74,9 @@ class IncrementalPlanner {
   /// Forward search from start_ to `target` with PathPlanner's sums, guided by g or (guided =
   /// false) not at all, and PathPlanner's path read back; false if no path could be read back.
   bool forwardPath(int target, bool guided, PlanResult& result);
+  /// PlannerTies::CostToGo: from start_ down g to `target` (least c(v) + g(v), ties to the
+  /// lower cell); false if g does not fall strictly all the way.
+  bool descendPath(int target, PlanResult& result);
   // The queue: a binary min-heap of keys with each cell's position in it, so that a cell's key
   // is updated in place and a cell that becomes consistent leaves the queue (D* Lite's U).
   void place(int cell);   // insert, or update the key of, `cell`
@@ -99,6 +105,7 @@ class IncrementalPlanner {
     int cell;
   };
   std::vector<double> forward_;
+  std::vector<int> parent_;  // the unguided search's predecessors (PathPlanner's), valid where seen
   std::vector<unsigned> forwardSeen_;
   unsigned forwardStamp_ = 0;
   std::vector<ForwardEntry> forwardHeap_;

@@ -7,9 +7,21 @@
 
 namespace mapcomm {
 
+/// Which of several equal-cost paths the Actor's planner returns (the cost is the same).
+enum class PlannerTies {
+  /// PathPlanner's own (Dijkstra's queue order): the published results. The incremental planner
+  /// reproduces it with a forward search over every cell of every equal-cost path, which on
+  /// large uniform regions is most of the region between start and goal.
+  Dijkstra,
+  /// The incremental planner's own: from the start, always the neighbour with the least cost to
+  /// go, c(v) + g(v) (ties to the lower cell index). O(path length) per plan; for large maps.
+  CostToGo,
+};
+
 struct PlannerParams {
   double epsilon = 0.201;  // feasibility threshold on the estimate, x_hat0 < epsilon <= 1
   double a = 0.025;        // constant movement penalty per entered cell
+  PlannerTies ties = PlannerTies::Dijkstra;  // the scenario key planner.ties
 };
 
 /// Vertex cost c(p) = x_hat_p + a if x_hat_p <= epsilon, else N (epsilon + a), N = cell count.
