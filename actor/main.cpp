@@ -222,6 +222,9 @@ int run(const app::RunOptions& options) {
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
+  app::logInfo("scenario " + scenario.name + ": " + std::to_string(loaded.map.shape().rows) + " x " +
+               std::to_string(loaded.map.shape().cols) + " map, loaded in " + formatNumber(loaded.loadMs) +
+               " ms (handshake hash " + formatNumber(loaded.hashMs) + " ms)");
   ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
   const std::uint32_t horizon = static_cast<std::uint32_t>(scenario.sensor.horizon);
   const bool informedFramework = options.framework != Framework::Uninformed;

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "DenseKalman.hpp"
@@ -21,7 +23,6 @@
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/core/IncrementalPlanner.hpp"
-#include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -166,15 +167,14 @@ BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
 struct ScaledMars {
   io::LoadedScenario loaded;
   double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
-  double hashMs = 0.0;  // the hash of the map's values alone
+  double hashMs = 0.0;  // the handshake hash alone (scenario, map values, codebook)
 };
-ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
+// Writes the Mars map scaled k times to `png`; returns the scenario overrides that scale the
+// positions and lanes with it (the windows and T^S kept).
+std::vector<std::string> writeScaledMars(int k, const std::string& png) {
   const io::LoadedScenario mars = io::loadScenario(kMars);
   const GridShape small = mars.map.shape();
   const GridShape big{small.rows * k, small.cols * k};
-  const std::string png = (std::filesystem::temp_directory_path() /
-                           ("mapcomm-bench-mars-x" + std::to_string(k) + "-" + std::to_string(::getpid()) + ".png"))
-                              .string();
   {
     std::vector<double> values(static_cast<std::size_t>(big.cellCount()));
     for (int r = 0; r < big.rows; ++r)
@@ -185,27 +185,29 @@ ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
   auto pair = [k](const std::string& key, Cell c) {
     return key + "=[" + std::to_string(c.row * k) + ", " + std::to_string(c.col * k) + "]";
   };
-  const std::vector<std::string> overrides = {
+  return {
       "map.file=" + png,
       pair("actor.start", s.actor.start),
       pair("actor.goal", s.actor.goal),
       pair("sensor.start", s.sensor.start),
       "sensor.path.lane_length=" + std::to_string(s.sensor.path.laneLength * k),
       "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
-      "actor.max_steps=" + std::to_string(maxSteps),
-      std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman"),
-      std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra"),
   };
+}
+
+ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
+  const std::string png = (std::filesystem::temp_directory_path() /
+                           ("mapcomm-bench-mars-x" + std::to_string(k) + "-" + std::to_string(::getpid()) + ".png"))
+                              .string();
+  std::vector<std::string> overrides = writeScaledMars(k, png);
+  overrides.push_back("actor.max_steps=" + std::to_string(maxSteps));
+  overrides.push_back(std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman"));
+  overrides.push_back(std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra"));
   ScaledMars out;
-  auto start = std::chrono::steady_clock::now();
   out.loaded = io::loadScenario(kMars, overrides);
-  out.loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.loadMs = out.loaded.loadMs;
+  out.hashMs = out.loaded.hashMs;
   std::filesystem::remove(png);
-  start = std::chrono::steady_clock::now();
-  io::Fnv1a hash;
-  hash.add(out.loaded.map.values().data(), out.loaded.map.values().size() * sizeof(double));
-  benchmark::DoNotOptimize(hash.value);
-  out.hashMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
@@ -367,6 +369,22 @@ BENCHMARK(DenseVersusFast)->ArgsProduct({{48, 64}, {0, 1, 2}})->Iterations(1)->U
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--write-scaled-mars") {
+    // For the two-process runs on large maps (bench/run-large-pair): the map file, and on
+    // stdout the overrides of scenarios/mars/scenario.yaml that go with it, one per line.
+    const int k = std::atoi(argv[2]);
+    if (k < 1 || k > 64) {
+      std::fprintf(stderr, "mapcomm-bench-core: --write-scaled-mars K PNG: K must be 1..64, got '%s'\n", argv[2]);
+      return 2;
+    }
+    try {
+      for (const std::string& o : writeScaledMars(k, argv[3])) std::printf("%s\n", o.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mapcomm-bench-core: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
   mapcomm::app::keepFreedMemory();  // as the programs do
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -100,6 +100,9 @@ int run(const app::RunOptions& options) {
   io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
   const Scenario& scenario = loaded.scenario;
+  app::logInfo("scenario " + scenario.name + ": " + std::to_string(loaded.map.shape().rows) + " x " +
+               std::to_string(loaded.map.shape().cols) + " map, loaded in " + formatNumber(loaded.loadMs) +
+               " ms (handshake hash " + formatNumber(loaded.hashMs) + " ms)");
   SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
   transport::HelloInfo mine =
       transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -171,6 +172,7 @@ std::string canonical(const Scenario& s) {
 const std::vector<std::string>& scenarioKeys() { return kKeys; }
 
 LoadedScenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  const auto loadStart = std::chrono::steady_clock::now();
   if (!fs::exists(path)) throw std::runtime_error(path + ": scenario file does not exist");
   YAML::Node root;
   try {
@@ -237,11 +239,15 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   LoadedScenario loaded{s, loadMapImage(s.mapFile), Codebook::load(s.templatesFile), 0};
   validateScenario(loaded.scenario, loaded.map, loaded.codebook);
 
+  const auto hashStart = std::chrono::steady_clock::now();
   Fnv1a hash;
   hash.add(canonical(loaded.scenario));
   hash.add(loaded.map.values().data(), loaded.map.values().size() * sizeof(double));
   hash.add(readFile(s.templatesFile, "template codebook"));
   loaded.hash = hash.value;
+  const auto end = std::chrono::steady_clock::now();
+  loaded.hashMs = std::chrono::duration<double, std::milli>(end - hashStart).count();
+  loaded.loadMs = std::chrono::duration<double, std::milli>(end - loadStart).count();
   return loaded;
 }
 

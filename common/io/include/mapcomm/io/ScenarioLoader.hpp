@@ -17,6 +17,10 @@ struct LoadedScenario {
   /// FNV-1a 64 of the effective scenario (after overrides), the map's values and the codebook
   /// text: both robots compare it in the session handshake.
   std::uint64_t hash = 0;
+  /// Wall time of loadScenario as a whole (YAML, map decoding, validation, hash) and of the
+  /// hash alone, ms: diagnostics for large maps, logged by the programs.
+  double loadMs = 0.0;
+  double hashMs = 0.0;
 };
 
 /// Loads `path`, applies `overrides` ("dotted.key=value", value in YAML syntax, e.g.
