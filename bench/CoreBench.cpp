@@ -94,15 +94,10 @@ struct CpuTimedRun {
   Percentiles decoder, encoder, planner;
   double firstPlanMs = 0.0;
 };
-// The decoder's factorisation of M follows scenario.decoder ("kalman" or "kalman-envelope"), as
-// the Sensor's mirror does.
-MapEstimator::Factorisation factorisationOf(const Scenario& scenario) {
-  return scenario.decoder == "kalman-envelope" ? MapEstimator::Factorisation::Envelope
-                                               : MapEstimator::Factorisation::Sparse;
-}
 CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook) {
   CpuTimedDecoder* timed = nullptr;
-  const MapEstimator::Factorisation factorisation = factorisationOf(scenario);
+  // The decoder's factorisation of M follows scenario.decoder, as the Sensor's mirror does.
+  const MapEstimator::Factorisation factorisation = kalmanFactorisation(scenario.decoder);
   const DecoderFactory factory = [&timed, factorisation](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
     auto decoder = std::make_unique<CpuTimedDecoder>(std::make_unique<MapEstimator>(grid, prior, factorisation));
     timed = decoder.get();
@@ -152,14 +147,16 @@ void reportCpu(benchmark::State& state, const CpuTimedRun& run) {
   state.counters["cpu_first_plan_ms"] = run.firstPlanMs;
 }
 
+// range(0): 1 for the default decoder (kalman), 0 for kalman-sparse.
 void MarsScenarioAS(benchmark::State& state) {
-  const io::LoadedScenario loaded = io::loadScenario(kMars);
+  const io::LoadedScenario loaded =
+      io::loadScenario(kMars, {std::string("decoder=") + (state.range(0) != 0 ? "kalman" : "kalman-sparse")});
   CpuTimedRun run;
   for (auto _ : state) run = runCpuTimed(loaded.scenario, loaded.map, loaded.codebook);
   report(state, run.result);
   reportCpu(state, run);
 }
-BENCHMARK(MarsScenarioAS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(MarsScenarioAS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The Mars map scaled k times (each cell becomes k x k cells), positions and lawnmower lanes
 // scaled with it, the windows and T^S kept, written as a 16-bit PNG and loaded like any scenario
@@ -201,7 +198,7 @@ ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
                               .string();
   std::vector<std::string> overrides = writeScaledMars(k, png);
   overrides.push_back("actor.max_steps=" + std::to_string(maxSteps));
-  overrides.push_back(std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman"));
+  overrides.push_back(std::string("decoder=") + (envelope ? "kalman" : "kalman-sparse"));
   overrides.push_back(std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra"));
   ScaledMars out;
   out.loaded = io::loadScenario(kMars, overrides);
@@ -223,8 +220,8 @@ void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProce
   state.counters["planner_bytes_per_cell"] = IncrementalPlanner::bytesPerCell();
 }
 
-// 1024 x 1024 (k = 4), the whole run. range(0): 1 for the envelope factorisation of M
-// (decoder: kalman-envelope), 0 for the default (sparse LDL^T refactorised when M changed).
+// 1024 x 1024 (k = 4), the whole run. range(0): 1 for the envelope factorisation of M (decoder:
+// kalman, the default), 0 for the sparse LDL^T refactorised when M changed (kalman-sparse).
 // range(1): 1 for planner.ties: cost-to-go, 0 for the default (PathPlanner's path).
 void Map1024AS(benchmark::State& state) {
   const ScaledMars mars = loadScaledMars(4, 0, state.range(0) != 0, state.range(1) != 0);
@@ -248,19 +245,29 @@ BENCHMARK(Map4096AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchma
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
 // the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its
 // lawnmower leaves the map at step 358; see DecoderLongHistory.) range(1): 1 for the envelope
-// factorisation of M (decoder: kalman-envelope), 0 for the default.
+// factorisation of M (decoder: kalman, the default), 0 for kalman-sparse.
 void DecoderHorizon(benchmark::State& state) {
   const bool envelope = state.range(1) != 0;
   const io::LoadedScenario loaded =
       io::loadScenario(std::string(MAPCOMM_SOURCE_DIR) + "/scenarios/timing/scenario.yaml",
                        {"sensor.horizon=" + std::to_string(state.range(0)),
-                        std::string("decoder=") + (envelope ? "kalman-envelope" : "kalman")});
+                        std::string("decoder=") + (envelope ? "kalman" : "kalman-sparse")});
   InProcessResult result;
   for (auto _ : state)
     result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1,
-                          kalmanDecoderFactory(envelope));
-  double sum = 0.0;
-  for (const StepRecord& step : result.steps) sum += step.decoderMs;
+                          kalmanDecoderFactory(envelope ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse));
+  double sum = 0.0, informedSum = 0.0;
+  int informed = 0;
+  for (const StepRecord& step : result.steps) {
+    sum += step.decoderMs;
+    if (step.informed) {
+      informedSum += step.decoderMs;
+      ++informed;
+    }
+  }
+  const int uninformed = static_cast<int>(result.steps.size()) - informed;
+  state.counters["decoder_informed_mean_ms"] = informed > 0 ? informedSum / informed : 0.0;
+  state.counters["decoder_uninformed_mean_ms"] = uninformed > 0 ? (sum - informedSum) / uninformed : 0.0;
   state.counters["horizon"] = static_cast<double>(state.range(0));
   state.counters["steps"] = result.summary.steps;
   state.counters["messages"] = result.summary.messages;
@@ -276,7 +283,7 @@ BENCHMARK(DecoderHorizon)->ArgsProduct({{15, 150}, {0, 1}})->Iterations(1)->Unit
 // range(0) steps of abstractions, on a 512 x 512 map so that the lawnmower stays on it. The
 // timing scenario itself ends (the Actor reaches its goal) after ~230 steps. Per step: the
 // Actor's readings, the abstraction, update(). Mean, p99 and the mean of the last 100 steps.
-// range(1): 1 for the envelope factorisation of M, 0 for the default (sparse).
+// range(1): 1 for the envelope factorisation of M (the default), 0 for the sparse one.
 void DecoderLongHistory(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
   const auto factorisation = state.range(1) != 0 ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse;

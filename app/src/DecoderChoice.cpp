@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "mapcomm/core/MapEstimator.hpp"
+
 #ifdef MAPCOMM_HAVE_QP
 #include "mapcomm/qp/QpDecoder.hpp"
 #endif
@@ -9,7 +11,7 @@
 namespace mapcomm::app {
 
 DecoderFactory decoderFactoryFor(const Scenario& scenario) {
-  if (scenario.decoder != "qp") return kalmanDecoderFactory(scenario.decoder == "kalman-envelope");
+  if (scenario.decoder != "qp") return kalmanDecoderFactory(kalmanFactorisation(scenario.decoder));
 #ifdef MAPCOMM_HAVE_QP
   return qpDecoderFactory();
 #else

@@ -1,9 +1,13 @@
 # The two-process DDS run and the core's in-process loop give the same template sequence,
-# cost and bits for the same seed, in AS and FI.
+# cost and bits for the same seed, in AS, FI and ASW, and in AS with the other planner and
+# decoder settings (planner.ties: cost-to-go, decoder: kalman-sparse).
 source "$(dirname "$0")/common.sh"
-for f in as fi asw; do
-  timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework $f --seed 5 --out "$WORK/dds-$f" > "$WORK/run-$f.log" || { cat "$WORK/run-$f.log"; fail "mapcomm-run $f"; }
-  "$BIN/mapcomm-simulate" "$SCENARIO" --framework $f --seed 5 --out "$WORK/sim-$f" > /dev/null
+for f in as fi asw as-other; do
+  framework=${f%-other}
+  sets=()
+  [ "$f" = as-other ] && sets=(--set planner.ties=cost-to-go --set decoder=kalman-sparse)
+  timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework $framework --seed 5 "${sets[@]}" --out "$WORK/dds-$f" > "$WORK/run-$f.log" || { cat "$WORK/run-$f.log"; fail "mapcomm-run $f"; }
+  "$BIN/mapcomm-simulate" "$SCENARIO" --framework $framework --seed 5 "${sets[@]}" --out "$WORK/sim-$f" > /dev/null
   # step, positions, theta, k, bits, cdr_bytes, packed_bytes
   diff <(cut -d, -f1-12,17,18 "$WORK/dds-$f/steps.csv") <(cut -d, -f1-12,17,18 "$WORK/sim-$f/steps.csv") || fail "$f: steps differ"
   for key in accumulated_cost bits_total cdr_bytes_total messages exchanges reached_goal; do

@@ -190,9 +190,7 @@ SensorAgent::SensorAgent(const Scenario& scenario, const GridMap& truth, const C
       codebook_(codebook),
       framework_(framework),
       quantizer_(scenario.bits.value),
-      mirror_(truth.shape(), scenario.priorMean,
-              scenario.decoder == "kalman-envelope" ? MapEstimator::Factorisation::Envelope
-                                                    : MapEstimator::Factorisation::Sparse),
+      mirror_(truth.shape(), scenario.priorMean, kalmanFactorisation(scenario.decoder)),
       pathConverter_(truth.shape(), scenario.encoder.sigma),
       sensed_(truth.shape()),
       noise_(streamSeed(seed, kChannelNoiseStream)),

@@ -10,8 +10,11 @@ namespace {
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 }  // namespace
 
-DecoderFactory kalmanDecoderFactory(bool envelope) {
-  const auto factorisation = envelope ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse;
+MapEstimator::Factorisation kalmanFactorisation(const std::string& decoder) {
+  return decoder == "kalman-sparse" ? MapEstimator::Factorisation::Sparse : MapEstimator::Factorisation::Envelope;
+}
+
+DecoderFactory kalmanDecoderFactory(MapEstimator::Factorisation factorisation) {
   return [factorisation](const GridShape& grid, double priorMean) -> std::unique_ptr<MapDecoder> {
     return std::make_unique<MapEstimator>(grid, priorMean, factorisation);
   };

@@ -123,8 +123,8 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   codebook.checkIndexBits(s.bits.index, s.sourceFile + " (bits.index, codebook " + s.templatesFile + ")");
   if (codebook.fullResolutionIndex() < 0)
     reject(s, "templates", "codebook " + s.templatesFile + " needs a full-resolution template (all '#') for FI");
-  if (s.decoder != "kalman" && s.decoder != "kalman-envelope" && s.decoder != "qp")
-    reject(s, "decoder", "must be 'kalman', 'kalman-envelope' or 'qp', got '" + s.decoder + "'");
+  if (s.decoder != "kalman" && s.decoder != "kalman-sparse" && s.decoder != "qp")
+    reject(s, "decoder", "must be 'kalman', 'kalman-sparse' or 'qp', got '" + s.decoder + "'");
   if (map.at(s.actor.start) > s.planner.epsilon)
     reject(s, "actor.start", toString(s.actor.start) + " is impassable (x = " + formatNumber(map.at(s.actor.start)) +
                                  " > planner.epsilon)");

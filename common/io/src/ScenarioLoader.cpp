@@ -195,7 +195,7 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   const std::string templates = get<std::string>(root, "templates", "", path, "a file path");
   if (templates.empty()) throw std::invalid_argument(path + ": missing key 'templates'");
   s.templatesFile = resolve(templates);
-  s.decoder = get<std::string>(root, "decoder", s.decoder, path, "'kalman', 'kalman-envelope' or 'qp'");
+  s.decoder = get<std::string>(root, "decoder", s.decoder, path, "'kalman', 'kalman-sparse' or 'qp'");
 
   auto [ar, ac] = getPair(root, "actor.start", {0, 0}, path, true);
   s.actor.start = Cell{ar, ac};

@@ -41,8 +41,4 @@ class MapDecoder {
 /// Builds a decoder for a grid and a prior mean (prior variance 1).
 using DecoderFactory = std::function<std::unique_ptr<MapDecoder>(const GridShape& grid, double priorMean)>;
 
-/// The default: the exact Kalman decoder (MapEstimator), M factorised by Eigen's sparse LDL^T,
-/// or (envelope = true) by the incremental envelope LDL^T (MapEstimator::Factorisation).
-DecoderFactory kalmanDecoderFactory(bool envelope = false);
-
 }  // namespace mapcomm

@@ -9,11 +9,13 @@
 // C = diag(1 / (|S|^2 V)). By Woodbury, Lambda^-1 = D^-1 - D^-1 U M^-1 U^T D^-1 with the
 // m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages), kept in the averages'
 // arrival order (EnvelopeLdlt's storage). Two factorisations of M (Factorisation):
-// - Sparse (the default): Eigen's SimplicialLDLT with its fill-reducing (AMD) ordering, redone
-//   from scratch whenever M changed. This is the decoder of the published results, bit for bit.
-// - Envelope: EnvelopeLdlt's LDL^T in natural order, a step refactorises only the rows of the
-//   averages its readings touch and those after them (cheap over long horizons). Its rounding
-//   differs from Sparse's (estimates agree to ~1e-15, the 8th digit of estimate.csv may not).
+// - Envelope (the default, decoder: kalman): EnvelopeLdlt's LDL^T in natural order; a step
+//   refactorises only the rows of the averages its readings touch and those after them, so a
+//   step's time does not grow with the history when readings touch recent averages.
+// - Sparse (decoder: kalman-sparse): Eigen's SimplicialLDLT with its fill-reducing (AMD)
+//   ordering, redone from scratch whenever M changed (time grows with the history). Its rounding
+//   differs from Envelope's (estimates agree to ~1e-15, the last digits of estimate.csv may not;
+//   the shipped scenarios' steps, templates, bits and costs are the same).
 //
 // Storage: 4 bytes per map cell (the cell's slot, or "untouched": still at the prior), and per
 // touched cell its D, eta and mean (bytesPerCell() reports the per-map-cell part). A step's work
@@ -24,6 +26,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <string>
 #include <vector>
 
 #include "mapcomm/core/EnvelopeLdlt.hpp"
@@ -37,7 +40,7 @@ class MapEstimator : public MapDecoder {
  public:
   enum class Factorisation { Sparse, Envelope };
   /// Prior mean mu0 for every cell, prior variance 1, no cross-covariance.
-  MapEstimator(GridShape grid, double priorMean, Factorisation factorisation = Factorisation::Sparse);
+  MapEstimator(GridShape grid, double priorMean, Factorisation factorisation = Factorisation::Envelope);
 
   /// `count` independent readings of cell `cell`, each with value `value` and noise variance
   /// `variance` (> 0). Equivalent to `count` sequential Kalman updates with the same reading.
@@ -130,5 +133,11 @@ class MapEstimator : public MapDecoder {
   SparseFactor sparse_;
   bool meanDirty_ = false;
 };
+
+/// The factorisation the scenario key `decoder` names: "kalman-sparse" Sparse, else Envelope.
+MapEstimator::Factorisation kalmanFactorisation(const std::string& decoder);
+
+/// The exact Kalman decoder (MapEstimator) with the given factorisation of M.
+DecoderFactory kalmanDecoderFactory(MapEstimator::Factorisation factorisation = MapEstimator::Factorisation::Envelope);
 
 }  // namespace mapcomm

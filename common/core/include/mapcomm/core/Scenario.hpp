@@ -83,8 +83,8 @@ struct Scenario {
   double priorMean = 0.2;    // x_hat_0, prior variance 1
   EncoderParams encoder;
   BitParams bits;
-  // "kalman", "kalman-envelope" (the same decoder, M's factorisation updated incrementally:
-  // MapEstimator::Factorisation::Envelope, for long horizons and large maps; rounding differs)
+  // "kalman" (MapEstimator, M's envelope LDL^T updated incrementally), "kalman-sparse" (the same
+  // decoder, M refactorised with a fill-reducing ordering at every change; rounding differs)
   // or "qp" (the predecessor's decoder, noise-free only).
   std::string decoder = "kalman";
 
