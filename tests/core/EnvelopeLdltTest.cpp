@@ -48,6 +48,48 @@ TEST(EnvelopeLdltTest, SolvesLikeADenseFactorisationWhileGrowingAndChanging) {
   }
 }
 
+TEST(EnvelopeLdltTest, ResolveGivesTheFullSolveBitForBitAndStopsEarlyWhenChangesDie) {
+  // The decoder's pattern: rows appended, a change in a recent row, the right-hand side changed
+  // from the first changed row on. resolve() must equal solveInPlace() exactly, and on this
+  // strongly diagonal matrix it must stop well before row 0 once the matrix is long.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE(testing::seedMessage(seed));
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> value(-1.0, 1.0);
+    std::uniform_int_distribution<int> band(1, 6);
+    EnvelopeLdlt m;
+    EnvelopeLdlt::Solve state;
+    Eigen::VectorXd b(0);
+    int earlyStops = 0;
+    for (int round = 0; round < 40; ++round) {
+      const int before = m.size();
+      for (int added = 0; added < 5; ++added) {
+        const int n = m.size();
+        const int first = std::max(0, n - band(rng));
+        m.appendRow(first);
+        for (int p = first; p < n; ++p) m.entry(p, n) += 0.1 * value(rng);
+        m.entry(n, n) += 4.0;
+      }
+      int from = before;
+      if (before > 0) {  // a change in one of the last rows before this round's, as a direct reading
+        const int q = std::max(0, before - 1 - std::uniform_int_distribution<int>(0, 8)(rng));
+        m.entry(q, q) += 0.5;
+        from = std::min(from, q);
+      }
+      b.conservativeResize(m.size());
+      for (int r = from; r < m.size(); ++r) b[r] = value(rng);
+      m.factorise();
+      const int lowest = m.resolve(b, round == 0 ? 0 : from, state);
+      Eigen::MatrixXd full = b;
+      m.solveInPlace(full);
+      for (int r = 0; r < m.size(); ++r) ASSERT_EQ(state.solution[r], full(r, 0)) << "round " << round << ", row " << r;
+      EXPECT_LE(lowest, from);
+      if (lowest > 0) ++earlyStops;
+    }
+    EXPECT_GT(earlyStops, 20);
+  }
+}
+
 TEST(EnvelopeLdltTest, RejectsAMatrixThatIsNotPositiveDefinite) {
   EnvelopeLdlt m;
   m.appendRow(0);

@@ -74,4 +74,50 @@ void EnvelopeLdlt::solveInPlace(Eigen::Ref<Eigen::MatrixXd> b) const {
   }
 }
 
+int EnvelopeLdlt::resolve(const Eigen::VectorXd& b, int from, Solve& s) const {
+  const int n = size();
+  from = std::max(0, std::min(from, n));
+  s.forward.conservativeResize(n);
+  s.solution.conservativeResize(n);
+  s.work.conservativeResize(n);
+  s.stamp.resize(static_cast<std::size_t>(n), 0u);
+  // Forward, as solveInPlace: rows below `from` keep their values (same b, same L).
+  for (int q = from; q < n; ++q) {
+    const std::vector<double>& l = l_[static_cast<std::size_t>(q)];
+    const int fq = first_[static_cast<std::size_t>(q)];
+    double sum = b[q];
+    for (int k = fq; k < q; ++k) sum -= l[static_cast<std::size_t>(k - fq)] * s.forward[k];
+    s.forward[q] = sum;
+  }
+  // Backward, as solveInPlace (x_k starts at forward_k / D_k, then loses L(q, k) x_q for q from
+  // the last row down), over running values created on first use.
+  if (++s.epoch == 0) {
+    std::fill(s.stamp.begin(), s.stamp.end(), 0u);
+    s.epoch = 1;
+  }
+  const auto running = [this, &s](int k) -> double& {
+    const std::size_t ks = static_cast<std::size_t>(k);
+    if (s.stamp[ks] != s.epoch) {
+      s.stamp[ks] = s.epoch;
+      s.work[k] = s.forward[k] / l_[ks].back();
+    }
+    return s.work[k];
+  };
+  // reach: the lowest column into which a row whose L or value may differ from the last call's
+  // (rows >= from, or a changed value) subtracts. Below both `from` and reach, every running
+  // value is the last call's at this point, and the rest of the pass repeats the last call's.
+  int reach = n;
+  int q = n - 1;
+  for (; q >= 0; --q) {
+    if (q < from && q < reach) break;
+    const std::vector<double>& l = l_[static_cast<std::size_t>(q)];
+    const int fq = first_[static_cast<std::size_t>(q)];
+    const double xq = running(q);
+    if (q >= from || xq != s.solution[q]) reach = std::min(reach, fq);
+    s.solution[q] = xq;
+    for (int k = fq; k < q; ++k) running(k) -= l[static_cast<std::size_t>(k - fq)] * xq;
+  }
+  return q + 1;
+}
+
 }  // namespace mapcomm

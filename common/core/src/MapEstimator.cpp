@@ -82,6 +82,8 @@ int MapEstimator::slotFor(int cell) {
     reported_.push_back(clamp01(priorMean_));
     reportStamp_.push_back(0);
     columnsThrough_.emplace_back();
+    supportRank_.push_back(-1);
+    meanStamp_.push_back(0);
   }
   return slot;
 }
@@ -110,6 +112,7 @@ void MapEstimator::addDirect(int cell, double value, double variance, int count)
   precision_[j] = newPrecision;
   information_[j] += count * value / variance;
   changedDirect_.push_back(slot);
+  if (!cols.empty()) zStale_.push_back(slot);
   markForReport(slot);
   meanDirty_ = true;
 }
@@ -144,7 +147,12 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
     const double inverse = 1.0 / precision_[j];
     diagonal += inverse;
     std::vector<int>& cols = columnsThrough_[j];
-    if (cols.empty()) supportSlots_.push_back(slot);
+    if (cols.empty()) {
+      supportRank_[j] = static_cast<int>(supportSlots_.size());
+      supportSlots_.push_back(slot);
+    } else {
+      zStale_.push_back(slot);  // its eta changes: the earlier averages through it get a new z
+    }
     for (int p : cols) {
       m_.entry(p, q) += inverse;
       if (factorisation_ == Factorisation::Sparse) pattern.push_back(p);
@@ -164,6 +172,56 @@ void MapEstimator::addAverage(const std::vector<int>& cells, double value, doubl
   meanDirty_ = true;
 }
 
+double MapEstimator::meanThroughAverages(std::size_t j, const Eigen::VectorXd& w) const {
+  double sum = 0.0;
+  for (int p : columnsThrough_[j]) sum += w[p];
+  return (information_[j] - sum) / precision_[j];
+}
+
+void MapEstimator::solveEnvelope() {
+  const int m = static_cast<int>(columns_.size());
+  const int known = static_cast<int>(z_.size());  // averages the last solve knew
+  z_.conservativeResize(m);
+  auto zOf = [this](int p) {
+    double sum = 0.0;
+    for (int slot : columns_[static_cast<std::size_t>(p)].slots)
+      sum += information_[static_cast<std::size_t>(slot)] / precision_[static_cast<std::size_t>(slot)];
+    return sum;
+  };
+  // Every change of M since the last solve is in the rows of the averages through a slot whose D
+  // changed (addDirect) or in new rows (addAverage): z's changes cover them.
+  int from = known;
+  for (int p = known; p < m; ++p) z_[p] = zOf(p);
+  for (int slot : zStale_)
+    for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) {
+      if (p >= known) break;  // ascending: the new ones are done
+      z_[p] = zOf(p);
+      from = std::min(from, p);
+    }
+  zStale_.clear();
+  m_.factorise();
+  const int lowest = m_.resolve(z_, from, envelopeSolve_);
+  const Eigen::VectorXd& w = envelopeSolve_.solution;
+  // New means for the cells of the averages whose value was recomputed, in supportSlots_ order
+  // (the order of the full solve's report), each once.
+  meanSlots_.clear();
+  ++meanRound_;
+  for (int p = lowest; p < m; ++p)
+    for (int slot : columns_[static_cast<std::size_t>(p)].slots) {
+      int& stamp = meanStamp_[static_cast<std::size_t>(slot)];
+      if (stamp == meanRound_) continue;
+      stamp = meanRound_;
+      meanSlots_.push_back(slot);
+    }
+  std::sort(meanSlots_.begin(), meanSlots_.end(), [this](int a, int b) {
+    return supportRank_[static_cast<std::size_t>(a)] < supportRank_[static_cast<std::size_t>(b)];
+  });
+  for (int slot : meanSlots_) {
+    mean_[static_cast<std::size_t>(slot)] = meanThroughAverages(static_cast<std::size_t>(slot), w);
+    markForReport(slot);
+  }
+}
+
 void MapEstimator::solve() {
   if (!meanDirty_) return;
   for (int slot : changedDirect_) {
@@ -171,7 +229,9 @@ void MapEstimator::solve() {
     mean_[j] = information_[j] / precision_[j];
   }
   changedDirect_.clear();
-  if (!columns_.empty()) {
+  if (!columns_.empty() && factorisation_ == Factorisation::Envelope) {
+    solveEnvelope();
+  } else if (!columns_.empty()) {
     factorise();
     // x = y - D^-1 U M^-1 U^T y, with y = D^-1 eta.
     Eigen::VectorXd z(static_cast<Eigen::Index>(columns_.size()));
@@ -184,10 +244,7 @@ void MapEstimator::solve() {
     solveM(z);
     const Eigen::VectorXd& w = z;
     for (int slot : supportSlots_) {
-      const std::size_t j = static_cast<std::size_t>(slot);
-      double sum = 0.0;
-      for (int p : columnsThrough_[j]) sum += w[p];
-      mean_[j] = (information_[j] - sum) / precision_[j];
+      mean_[static_cast<std::size_t>(slot)] = meanThroughAverages(static_cast<std::size_t>(slot), w);
       markForReport(slot);
     }
   }

@@ -28,6 +28,23 @@ class EnvelopeLdlt {
   void factorise();
   /// Solves A X = B in place, column by column. Precondition: factorise() since the last change.
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> b) const;
+
+  /// A solve of A x = b kept between calls, for resolve().
+  struct Solve {
+    Eigen::VectorXd forward;   // L^-1 b, before the division by D
+    Eigen::VectorXd solution;  // x
+    Eigen::VectorXd work;      // the backward pass's running values, valid where stamp == epoch
+    std::vector<unsigned> stamp;
+    unsigned epoch = 0;
+  };
+  /// Solves A x = b into `solve.solution`, bit for bit what solveInPlace gives, redoing only what
+  /// changed since the last call with the same `solve`: `from` is a row such that b's rows below
+  /// it and the matrix's rows below it are those of that call (0 on the first call). The forward
+  /// pass starts at `from`; the backward pass stops at the first row below `from` that no row
+  /// with a changed value reaches, below which every value is provably the previous one.
+  /// Returns the lowest row whose value was recomputed. Precondition: factorise() since the last
+  /// change; b.size() == size().
+  int resolve(const Eigen::VectorXd& b, int from, Solve& solve) const;
   /// First column of row q's envelope. Precondition: 0 <= q < size().
   int first(int q) const { return first_[static_cast<std::size_t>(q)]; }
   /// Entry (q, p) for first(q) <= p <= q (read only, no change mark).

@@ -10,8 +10,11 @@
 // m x m sparse matrix M = C^-1 + U^T D^-1 U (m = number of averages), kept in the averages'
 // arrival order (EnvelopeLdlt's storage). Two factorisations of M (Factorisation):
 // - Envelope (the default, decoder: kalman): EnvelopeLdlt's LDL^T in natural order; a step
-//   refactorises only the rows of the averages its readings touch and those after them, so a
-//   step's time does not grow with the history when readings touch recent averages.
+//   refactorises only the rows of the averages its readings touch and those after them, and
+//   re-solves incrementally (EnvelopeLdlt::resolve): the forward pass from the first changed
+//   average, the backward pass down to where no value changes any more, bit for bit the full
+//   solve; only the cells of the averages whose value changed get a new mean. So a step's time
+//   does not grow with the history when readings touch recent averages.
 // - Sparse (decoder: kalman-sparse): Eigen's SimplicialLDLT with its fill-reducing (AMD)
 //   ordering, redone from scratch whenever M changed (time grows with the history). Its rounding
 //   differs from Envelope's (estimates agree to ~1e-15, the last digits of estimate.csv may not;
@@ -93,6 +96,8 @@ class MapEstimator : public MapDecoder {
   template <class Matrix>
   void solveM(Matrix& b) const;  // b := M^-1 b, after factorise()
   void markForReport(int slot);
+  void solveEnvelope();  // solve() for Factorisation::Envelope: incremental
+  double meanThroughAverages(std::size_t slot, const Eigen::VectorXd& w) const;
 
   GridShape grid_;
   double priorMean_;
@@ -106,6 +111,15 @@ class MapEstimator : public MapDecoder {
   std::vector<int> reportStamp_;     // == reportRound_: already a candidate this round
   std::vector<std::vector<int>> columnsThrough_;  // the averages through each slot
   std::vector<int> supportSlots_;    // slots in some average, in order of first use
+  std::vector<int> supportRank_;     // per slot: its index in supportSlots_, or -1
+  // Envelope: the incremental solve's state. z = U^T D^-1 eta per average as of the last solve;
+  // zStale_ the slots whose D or eta changed since (their averages' z is recomputed).
+  Eigen::VectorXd z_;
+  std::vector<int> zStale_;
+  EnvelopeLdlt::Solve envelopeSolve_;
+  std::vector<int> meanStamp_;       // per slot: == meanRound_ once queued for a new mean
+  std::vector<int> meanSlots_;
+  int meanRound_ = 0;
 
   std::vector<int> changedDirect_;   // slots whose D or eta changed since the last solve
   std::vector<int> reportCandidates_;  // slots whose mean may have changed since the last update()
