@@ -8,11 +8,17 @@
 // Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
 //             2 bad input, refused peer or a journal of another run, 130 stopped by SIGINT/SIGTERM
 //             (results written).
+//
+// This file holds the program's loop (run) and main; the exchange with the Sensor is SensorLink
+// (SensorLink.hpp), the replay of the journal on --resume JournalReplay.hpp.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
+#include "JournalReplay.hpp"
+#include "SensorLink.hpp"
+#include "SensorState.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CrashPoint.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
@@ -33,188 +39,21 @@ using namespace std::chrono;
 
 namespace {
 
-using transport::ReceiveCode;
+using actor::replay;
+using actor::Replayed;
+using actor::SensorLink;
+using actor::SensorState;
+using actor::toMilliseconds;
 using transport::Wait;
 
-milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
-
-// The Actor's side of the conversation with its Sensor.
-class SensorLink {
- public:
-  enum class Outcome { Applied, Silent, Stopped };
-
-  SensorLink(transport::DdsSession& session, const ChannelParams& channel, milliseconds peerTimeout,
-             app::ActorCounters& counters, transport::PartnerWatch& watch)
-      : session_(session), resend_(toMilliseconds(channel.resendSeconds)), silent_(toMilliseconds(channel.timeoutSeconds)),
-        peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
-
-  /// Sends the plan (again every channel.resend) until the abstraction of its step arrives and
-  /// `apply` accepts it. Waits up to --peer-timeout for a silent Sensor, counting one sensor
-  /// timeout once it has been silent for channel.timeout; when the Sensor comes back from a
-  /// restart (PartnerWatch) the wait starts again.
-  /// `untilGone`: also stop waiting once the Sensor has left (PartnerWatch::partnerGone).
-  template <typename Apply>
-  Outcome exchange(const PlanFrame& frame, Apply apply, bool untilGone = false) {
-    const auto start = steady_clock::now();
-    auto deadline = start + peerTimeout_;
-    const auto silentAt = start + silent_;
-    bool counted = false, first = true;
-    while (!app::stopRequested() && steady_clock::now() < deadline) {
-      session_.sendPlan(frame);
-      if (!first) ++counters_.planResends;
-      first = false;
-      const Wait wait{std::min(deadline, steady_clock::now() + resend_), app::stopRequested};
-      AbstractionPacket packet;
-      for (;;) {
-        const transport::ReceiveStatus status = session_.receiveAbstraction(packet, wait);
-        if (status.code == ReceiveCode::Timeout || status.code == ReceiveCode::Stopped) break;
-        if (status.code == ReceiveCode::Malformed) {
-          reject(frame.step, "a malformed abstraction sample: " + status.error);
-        } else if (lastApplied_ && packet.step == *lastApplied_) {
-          ++counters_.duplicateSamples;  // a resend of the abstraction we applied last: ignored
-        } else if (packet.step < frame.step) {
-          reject(frame.step, "an abstraction for the past step " + std::to_string(packet.step));
-        } else if (packet.step > frame.step) {
-          reject(frame.step, "an abstraction for the future step " + std::to_string(packet.step));
-        } else if (auto rejection = apply(packet)) {
-          reject(frame.step, "an abstraction: " + rejection->reason);
-        } else {
-          lastApplied_ = packet.step;
-          return Outcome::Applied;
-        }
-      }
-      if (untilGone && watch_.partnerGone()) break;
-      if (!counted && steady_clock::now() >= silentAt) {
-        counted = true;
-        ++counters_.sensorTimeouts;
-        app::logWarn("step " + std::to_string(frame.step) + ": no answer within channel.timeout (" +
-                     std::to_string(silent_.count() / 1000.0) + " s): waiting for the Sensor up to --peer-timeout");
-      }
-      if (watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested))) {
-        app::logInfo("step " + std::to_string(frame.step) + ": the Sensor is back (restarted, at step " +
-                     std::to_string(watch_.partnerStep()) + ")");
-        deadline = steady_clock::now() + peerTimeout_;
-      }
-    }
-    if (app::stopRequested()) return Outcome::Stopped;
-    if (!counted) ++counters_.sensorTimeouts;
-    return Outcome::Silent;
-  }
-
-  /// For a lost Sensor: true if it has shown itself since the last call (a restart, or any
-  /// abstraction sample of the pair: it answered an earlier plan after a stall); else offers it
-  /// this plan once, without waiting (the Sensor answers it if it is back; we see that next step).
-  bool probe(const PlanFrame& frame) {
-    bool back = watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested));
-    const Wait now{steady_clock::now(), {}};
-    AbstractionPacket packet;
-    for (;;) {
-      const transport::ReceiveStatus status = session_.receiveAbstraction(packet, now);
-      if (status.code != ReceiveCode::Ok && status.code != ReceiveCode::Malformed) break;
-      if (status.code == ReceiveCode::Malformed) {
-        reject(frame.step, "a malformed abstraction sample: " + status.error);
-        continue;
-      }
-      ++counters_.duplicateSamples;  // the answer to an earlier plan: too late to apply, but a sign of life
-      back = true;
-    }
-    if (!back) session_.sendPlan(frame);
-    return back;
-  }
-
-  /// Tells the Sensor it is no longer needed and waits for its "bye", like an exchange (a stalled
-  /// or restarting Sensor gets --peer-timeout), but not after the Sensor has left (it answered,
-  /// lingered and exited, and every bye was lost).
-  void farewell(const PlanFrame& frame) {
-    const int timeouts = counters_.sensorTimeouts;
-    exchange(
-        frame,
-        [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
-          if (packet.isBye()) return std::nullopt;
-          return Rejection{"expected the Sensor's bye"};
-        },
-        true);
-    counters_.sensorTimeouts = timeouts;  // a lost bye changes nothing in the run
-  }
-
-  void restoreLastApplied(std::optional<std::uint32_t> step) { lastApplied_ = step; }
-
- private:
-  void reject(std::uint32_t step, const std::string& what) {
-    ++counters_.rejectedSamples;
-    app::logWarn("step " + std::to_string(step) + ": rejected " + what);
-  }
-
-  transport::DdsSession& session_;
-  std::optional<std::uint32_t> lastApplied_;
-  milliseconds resend_, silent_, peerTimeout_;
-  app::ActorCounters& counters_;
-  transport::PartnerWatch& watch_;
-};
-
-// Where the Actor stands with its Sensor.
-enum class SensorState {
-  None,    // U, or no Sensor answered the first handshake: uninformed throughout, as before
-  Paired,  // exchanging (stop-and-wait)
-  Lost,    // went silent for --peer-timeout: uninformed, offering each step until it answers
-  Done,    // told it farewell (past its horizon, or the Actor is done)
-};
-
-// What a resumed Actor rebuilt from its journal.
-struct Replayed {
-  std::optional<app::PairedRecord> paired;
-  bool unpaired = false;  // the first handshake found no Sensor
-  SensorState state = SensorState::Paired;
-  std::optional<std::uint32_t> lastApplied;
-};
-
-// Replays the journal's steps through `actor`: the same calls with the same abstractions give
-// the same estimate, plan and position (docs/protocol.md, "Restart"). Fills the output's steps
-// and the gaps. Throws std::runtime_error naming the journal if a step does not replay.
-Replayed replay(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
-                std::vector<int>& gapSteps, app::ActorCounters& counters) {
-  Replayed out;
-  for (std::size_t i = 0; i < journal.records.size(); ++i) {
-    const io::JournalRecord& record = journal.records[i];
-    const std::string what = path + ": record " + std::to_string(i + 1);
-    switch (static_cast<app::ActorRecord>(record.type)) {
-      case app::ActorRecord::Paired:
-        out.paired = app::decodePairedRecord(record, what);
-        break;
-      case app::ActorRecord::Unpaired:
-        out.unpaired = true;
-        break;
-      case app::ActorRecord::Step: {
-        const app::ActorStepRecord step = app::decodeActorStepRecord(record, what);
-        if (actor.done() || step.step != static_cast<std::uint32_t>(actor.step()))
-          throw std::runtime_error(what + ": step " + std::to_string(step.step) + " out of order (the Actor is at step " +
-                                   std::to_string(actor.step()) + ")");
-        if (step.resync) actor.exchangeNow();
-        actor.beginStep();
-        if (step.applied) {
-          if (auto rejection = actor.applyAbstraction(*step.applied))
-            throw std::runtime_error(what + ": the journaled abstraction does not apply again: " + rejection->reason);
-          out.lastApplied = step.applied->step;
-        }
-        StepRecord done = actor.endStep();
-        done.cdrBytes = step.cdrBytes;
-        if (done.informed) output.sensorPositions.push_back(done.sensorPosition);
-        output.steps.push_back(done);
-        if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.step));
-        counters = step.counters;
-        if (out.state != SensorState::Done)
-          out.state = step.withoutSensor ? SensorState::Lost : step.applied ? SensorState::Paired : out.state;
-        break;
-      }
-      case app::ActorRecord::Farewell:
-        out.state = SensorState::Done;
-        break;
-      default:
-        throw std::runtime_error(what + ": unknown record type " + std::to_string(record.type));
-    }
-  }
-  if (out.unpaired && out.state != SensorState::Done) out.state = SensorState::None;
-  return out;
+// The program's one line on stdout, once its results are written in `outDir`: how the run
+// ended (`interrupted`: stopped by SIGINT/SIGTERM before the end) and the summary's figures.
+void printOutcome(const RunSummary& s, bool interrupted, const std::string& outDir) {
+  std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
+            << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
+            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", cdr bytes " << s.cdrBytesTotal
+            << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
+            << s.sensorTimeouts << ", sensor gaps " << s.sensorGaps.size() << "; results in " << outDir << std::endl;
 }
 
 int run(const app::RunOptions& options) {
@@ -404,14 +243,9 @@ int run(const app::RunOptions& options) {
   output.source = {&loaded, options.scenarioFile, options.overrides};
   io::writeRunOutput(options.outDir, grid, output);
   app::logInfo("journal: " + app::journalCost(journal.writer));
-  const RunSummary& s = output.summary;
-  std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
-            << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
-            << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", cdr bytes " << s.cdrBytesTotal
-            << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
-            << s.sensorTimeouts << ", sensor gaps " << s.sensorGaps.size() << "; results in " << options.outDir << std::endl;
+  printOutcome(output.summary, interrupted, options.outDir);
   if (interrupted) return 130;
-  return s.reachedGoal ? 0 : 4;
+  return output.summary.reachedGoal ? 0 : 4;
 }
 
 }  // namespace

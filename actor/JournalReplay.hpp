@@ -1,0 +1,38 @@
+#pragma once
+// Resuming mapcomm-actor from its journal (--resume; docs/protocol.md, "Restart"): the journal's
+// records (app::ActorRecord) replayed through a fresh ActorAgent, which then stands where the
+// killed Actor stood, with the results of the steps it had finished and its counters.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "SensorState.hpp"
+#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/io/Journal.hpp"
+#include "mapcomm/io/Results.hpp"
+
+namespace mapcomm::actor {
+
+// What a resumed Actor rebuilt from its journal.
+struct Replayed {
+  std::optional<app::PairedRecord> paired;
+  bool unpaired = false;  // the first handshake found no Sensor
+  SensorState state = SensorState::Paired;
+  std::optional<std::uint32_t> lastApplied;  // the step of the last abstraction applied, if any
+};
+
+// Replays the journal's steps through `actor`: the same calls with the same abstractions give
+// the same estimate, plan and position (docs/protocol.md, "Restart"). Fills the output's steps
+// and the gaps. Throws std::runtime_error naming the journal and the record if a record is
+// malformed or of an unknown type, or if a step does not replay.
+// Precondition: `actor` is new, made for the journal's run (the scenario, framework and seed
+// that openRunJournal checked against its header), before its first step. Appends each replayed
+// step to output.steps (and, if informed, its Sensor position to output.sensorPositions) and each
+// step without a Sensor to `gapSteps`; `counters` become the last step record's (cumulative over
+// the run). `path` names the journal in errors ("PATH: record N: ...").
+Replayed replay(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
+                std::vector<int>& gapSteps, app::ActorCounters& counters);
+
+}  // namespace mapcomm::actor

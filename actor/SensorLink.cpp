@@ -1,0 +1,104 @@
+#include "SensorLink.hpp"
+
+#include <algorithm>
+
+#include "mapcomm/app/Log.hpp"
+#include "mapcomm/app/StopSignal.hpp"
+
+using namespace std::chrono;
+
+namespace mapcomm::actor {
+
+using transport::ReceiveCode;
+using transport::Wait;
+
+milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
+
+SensorLink::SensorLink(transport::DdsSession& session, const ChannelParams& channel, milliseconds peerTimeout,
+                       app::ActorCounters& counters, transport::PartnerWatch& watch)
+    : session_(session), resend_(toMilliseconds(channel.resendSeconds)), silent_(toMilliseconds(channel.timeoutSeconds)),
+      peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
+
+SensorLink::Outcome SensorLink::exchange(const PlanFrame& frame, const Apply& apply, bool untilGone) {
+  const auto start = steady_clock::now();
+  auto deadline = start + peerTimeout_;
+  const auto silentAt = start + silent_;
+  bool counted = false, first = true;
+  while (!app::stopRequested() && steady_clock::now() < deadline) {
+    session_.sendPlan(frame);
+    if (!first) ++counters_.planResends;
+    first = false;
+    const Wait wait{std::min(deadline, steady_clock::now() + resend_), app::stopRequested};
+    AbstractionPacket packet;
+    for (;;) {
+      const transport::ReceiveStatus status = session_.receiveAbstraction(packet, wait);
+      if (status.code == ReceiveCode::Timeout || status.code == ReceiveCode::Stopped) break;
+      if (status.code == ReceiveCode::Malformed) {
+        reject(frame.step, "a malformed abstraction sample: " + status.error);
+      } else if (lastApplied_ && packet.step == *lastApplied_) {
+        ++counters_.duplicateSamples;  // a resend of the abstraction we applied last: ignored
+      } else if (packet.step < frame.step) {
+        reject(frame.step, "an abstraction for the past step " + std::to_string(packet.step));
+      } else if (packet.step > frame.step) {
+        reject(frame.step, "an abstraction for the future step " + std::to_string(packet.step));
+      } else if (auto rejection = apply(packet)) {
+        reject(frame.step, "an abstraction: " + rejection->reason);
+      } else {
+        lastApplied_ = packet.step;
+        return Outcome::Applied;
+      }
+    }
+    if (untilGone && watch_.partnerGone()) break;
+    if (!counted && steady_clock::now() >= silentAt) {
+      counted = true;
+      ++counters_.sensorTimeouts;
+      app::logWarn("step " + std::to_string(frame.step) + ": no answer within channel.timeout (" +
+                   std::to_string(silent_.count() / 1000.0) + " s): waiting for the Sensor up to --peer-timeout");
+    }
+    if (watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested))) {
+      app::logInfo("step " + std::to_string(frame.step) + ": the Sensor is back (restarted, at step " +
+                   std::to_string(watch_.partnerStep()) + ")");
+      deadline = steady_clock::now() + peerTimeout_;
+    }
+  }
+  if (app::stopRequested()) return Outcome::Stopped;
+  if (!counted) ++counters_.sensorTimeouts;
+  return Outcome::Silent;
+}
+
+bool SensorLink::probe(const PlanFrame& frame) {
+  bool back = watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested));
+  const Wait now{steady_clock::now(), {}};
+  AbstractionPacket packet;
+  for (;;) {
+    const transport::ReceiveStatus status = session_.receiveAbstraction(packet, now);
+    if (status.code != ReceiveCode::Ok && status.code != ReceiveCode::Malformed) break;
+    if (status.code == ReceiveCode::Malformed) {
+      reject(frame.step, "a malformed abstraction sample: " + status.error);
+      continue;
+    }
+    ++counters_.duplicateSamples;  // the answer to an earlier plan: too late to apply, but a sign of life
+    back = true;
+  }
+  if (!back) session_.sendPlan(frame);
+  return back;
+}
+
+void SensorLink::farewell(const PlanFrame& frame) {
+  const int timeouts = counters_.sensorTimeouts;
+  exchange(
+      frame,
+      [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
+        if (packet.isBye()) return std::nullopt;
+        return Rejection{"expected the Sensor's bye"};
+      },
+      true);
+  counters_.sensorTimeouts = timeouts;  // a lost bye changes nothing in the run
+}
+
+void SensorLink::reject(std::uint32_t step, const std::string& what) {
+  ++counters_.rejectedSamples;
+  app::logWarn("step " + std::to_string(step) + ": rejected " + what);
+}
+
+}  // namespace mapcomm::actor
