@@ -79,8 +79,7 @@ int EnvelopeLdlt::resolve(const Eigen::VectorXd& b, int from, Solve& s) const {
   from = std::max(0, std::min(from, n));
   s.forward.conservativeResize(n);
   s.solution.conservativeResize(n);
-  s.work.conservativeResize(n);
-  s.stamp.resize(static_cast<std::size_t>(n), 0u);
+  s.work.resize(n);
   // Forward, as solveInPlace: rows below `from` keep their values (same b, same L).
   for (int q = from; q < n; ++q) {
     const std::vector<double>& l = l_[static_cast<std::size_t>(q)];
@@ -90,19 +89,9 @@ int EnvelopeLdlt::resolve(const Eigen::VectorXd& b, int from, Solve& s) const {
     s.forward[q] = sum;
   }
   // Backward, as solveInPlace (x_k starts at forward_k / D_k, then loses L(q, k) x_q for q from
-  // the last row down), over running values created on first use.
-  if (++s.epoch == 0) {
-    std::fill(s.stamp.begin(), s.stamp.end(), 0u);
-    s.epoch = 1;
-  }
-  const auto running = [this, &s](int k) -> double& {
-    const std::size_t ks = static_cast<std::size_t>(k);
-    if (s.stamp[ks] != s.epoch) {
-      s.stamp[ks] = s.epoch;
-      s.work[k] = s.forward[k] / l_[ks].back();
-    }
-    return s.work[k];
-  };
+  // the last row down), over running values set up on first use: rows are taken downwards, so
+  // the values set up so far are always the range [ready, n).
+  int ready = n;
   // reach: the lowest column into which a row whose L or value may differ from the last call's
   // (rows >= from, or a changed value) subtracts. Below both `from` and reach, every running
   // value is the last call's at this point, and the rest of the pass repeats the last call's.
@@ -112,10 +101,11 @@ int EnvelopeLdlt::resolve(const Eigen::VectorXd& b, int from, Solve& s) const {
     if (q < from && q < reach) break;
     const std::vector<double>& l = l_[static_cast<std::size_t>(q)];
     const int fq = first_[static_cast<std::size_t>(q)];
-    const double xq = running(q);
+    for (; ready > fq; --ready) s.work[ready - 1] = s.forward[ready - 1] / l_[static_cast<std::size_t>(ready - 1)].back();
+    const double xq = s.work[q];
     if (q >= from || xq != s.solution[q]) reach = std::min(reach, fq);
     s.solution[q] = xq;
-    for (int k = fq; k < q; ++k) running(k) -= l[static_cast<std::size_t>(k - fq)] * xq;
+    for (int k = fq; k < q; ++k) s.work[k] -= l[static_cast<std::size_t>(k - fq)] * xq;
   }
   return q + 1;
 }

@@ -192,9 +192,13 @@ void MapEstimator::solveEnvelope() {
   // changed (addDirect) or in new rows (addAverage): z's changes cover them.
   int from = known;
   for (int p = known; p < m; ++p) z_[p] = zOf(p);
+  ++meanRound_;  // also marks the averages whose z is redone, each once
+  zStamp_.resize(static_cast<std::size_t>(m), 0);
   for (int slot : zStale_)
     for (int p : columnsThrough_[static_cast<std::size_t>(slot)]) {
       if (p >= known) break;  // ascending: the new ones are done
+      if (zStamp_[static_cast<std::size_t>(p)] == meanRound_) continue;
+      zStamp_[static_cast<std::size_t>(p)] = meanRound_;
       z_[p] = zOf(p);
       from = std::min(from, p);
     }
@@ -204,19 +208,15 @@ void MapEstimator::solveEnvelope() {
   const Eigen::VectorXd& w = envelopeSolve_.solution;
   // New means for the cells of the averages whose value was recomputed, in supportSlots_ order
   // (the order of the full solve's report), each once.
-  meanSlots_.clear();
-  ++meanRound_;
+  std::size_t firstRank = supportSlots_.size();
   for (int p = lowest; p < m; ++p)
     for (int slot : columns_[static_cast<std::size_t>(p)].slots) {
-      int& stamp = meanStamp_[static_cast<std::size_t>(slot)];
-      if (stamp == meanRound_) continue;
-      stamp = meanRound_;
-      meanSlots_.push_back(slot);
+      meanStamp_[static_cast<std::size_t>(slot)] = meanRound_;
+      firstRank = std::min(firstRank, static_cast<std::size_t>(supportRank_[static_cast<std::size_t>(slot)]));
     }
-  std::sort(meanSlots_.begin(), meanSlots_.end(), [this](int a, int b) {
-    return supportRank_[static_cast<std::size_t>(a)] < supportRank_[static_cast<std::size_t>(b)];
-  });
-  for (int slot : meanSlots_) {
+  for (std::size_t r = firstRank; r < supportSlots_.size(); ++r) {
+    const int slot = supportSlots_[r];
+    if (meanStamp_[static_cast<std::size_t>(slot)] != meanRound_) continue;
     mean_[static_cast<std::size_t>(slot)] = meanThroughAverages(static_cast<std::size_t>(slot), w);
     markForReport(slot);
   }

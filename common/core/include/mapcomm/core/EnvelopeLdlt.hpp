@@ -33,9 +33,7 @@ class EnvelopeLdlt {
   struct Solve {
     Eigen::VectorXd forward;   // L^-1 b, before the division by D
     Eigen::VectorXd solution;  // x
-    Eigen::VectorXd work;      // the backward pass's running values, valid where stamp == epoch
-    std::vector<unsigned> stamp;
-    unsigned epoch = 0;
+    Eigen::VectorXd work;      // the backward pass's running values
   };
   /// Solves A x = b into `solve.solution`, bit for bit what solveInPlace gives, redoing only what
   /// changed since the last call with the same `solve`: `from` is a row such that b's rows below

@@ -117,9 +117,9 @@ class MapEstimator : public MapDecoder {
   Eigen::VectorXd z_;
   std::vector<int> zStale_;
   EnvelopeLdlt::Solve envelopeSolve_;
-  std::vector<int> meanStamp_;       // per slot: == meanRound_ once queued for a new mean
-  std::vector<int> meanSlots_;
-  int meanRound_ = 0;
+  std::vector<int> meanStamp_;       // per slot: == meanRound_ if it gets a new mean this solve
+  std::vector<int> zStamp_;          // per average: == meanRound_ once its z is redone this solve
+  int meanRound_ = 0;                // counts the envelope solves
 
   std::vector<int> changedDirect_;   // slots whose D or eta changed since the last solve
   std::vector<int> reportCandidates_;  // slots whose mean may have changed since the last update()
