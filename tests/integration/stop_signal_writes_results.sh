@@ -19,20 +19,22 @@ for f in summary.json steps.csv estimate.csv final_map.png; do [ -f "$WORK/a/$f"
 [ "$(json "$WORK/a/summary.json" reached_goal)" = "False" ] || fail "reached_goal should be false"
 [ "$(json "$WORK/a/summary.json" steps)" = 6 ] || fail "expected 5 informed steps and the interrupted one"
 [ "$(json "$WORK/a/summary.json" messages)" = 5 ] || fail "messages"
-# LOG SECONDS PROGRAM ARGS...: runs PROGRAM (output to LOG), sends it SIGTERM after SECONDS and
-# prints its exit code.
+# LOG FOLDER SECONDS PROGRAM ARGS...: runs PROGRAM (output to LOG), waits until it has created
+# its output FOLDER (it installs its signal handlers before that; a loaded machine can take a
+# while to start it), then sends it SIGTERM after SECONDS and prints its exit code.
 term_after() {
-  local log=$1 seconds=$2 pid rc
-  shift 2
+  local log=$1 folder=$2 seconds=$3 pid rc waited=0
+  shift 3
   "$@" > "$log" 2>&1 &
   pid=$!
+  while [ ! -d "$folder" ] && [ $waited -lt 600 ] && kill -0 $pid 2>/dev/null; do sleep 0.05; waited=$((waited + 1)); done
   sleep "$seconds"
   kill -TERM $pid
   wait $pid && rc=0 || rc=$?
   echo $rc
 }
 # The Sensor, stopped while it waits for its Actor.
-sensor_rc=$(term_after "$WORK/sensor.log" 1 timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s")
+sensor_rc=$(term_after "$WORK/sensor.log" "$WORK/s" 1 timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework as --out "$WORK/s")
 [ $sensor_rc = 130 ] || fail "sensor exit $sensor_rc, expected 130"
 [ -f "$WORK/s/sensor_summary.json" ] || fail "sensor results missing"
 echo "both stopped cleanly; actor after 6 steps"
@@ -40,7 +42,7 @@ echo "both stopped cleanly; actor after 6 steps"
 # whole run takes about 1 s on an idle machine, so the QP decoder (tens of ms a step, 2 minutes
 # in all) keeps the run going when the signal comes.
 MARS=$(cd "$(dirname "$0")/../.." && pwd)/scenarios/mars/scenario.yaml
-sim_rc=$(term_after "$WORK/sim.log" 1 "$BIN/mapcomm-simulate" "$MARS" --framework as --set decoder=qp --out "$WORK/sim")
+sim_rc=$(term_after "$WORK/sim.log" "$WORK/sim" 1 "$BIN/mapcomm-simulate" "$MARS" --framework as --set decoder=qp --out "$WORK/sim")
 cat "$WORK/sim.log"
 [ $sim_rc = 130 ] || fail "simulate exit $sim_rc, expected 130"
 [ "$(json "$WORK/sim/summary.json" reached_goal)" = "False" ] || fail "simulate: reached_goal should be false"
