@@ -241,11 +241,12 @@ int run(const app::RunOptions& options) {
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
   output.source = {&loaded, options.scenarioFile, options.overrides};
-  io::writeRunOutput(options.outDir, grid, output);
+  const RunSummary summary = output.summary;
+  io::writeRunOutput(options.outDir, grid, std::move(output));
   app::logInfo("journal: " + app::journalCost(journal.writer));
-  printOutcome(output.summary, interrupted, options.outDir);
+  printOutcome(summary, interrupted, options.outDir);
   if (interrupted) return 130;
-  return output.summary.reachedGoal ? 0 : 4;
+  return summary.reachedGoal ? 0 : 4;
 }
 
 }  // namespace

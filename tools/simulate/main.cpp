@@ -60,17 +60,18 @@ int main(int argc, char** argv) {
                                result.summary.accumulatedCost);
     output.scenarioName = loaded.scenario.name;
     output.steps = result.steps;
-    output.finalEstimate = result.finalEstimate;
+    output.finalEstimate = std::move(result.finalEstimate);
     output.actorTraversed = result.actorTraversed;
     output.sensorPositions = result.sensorPositions;
     output.source = {&loaded, scenarioFile, overrides};
-    io::writeRunOutput(outDir, loaded.map.shape(), output);
-    std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": " << output.summary.steps << " steps, "
-              << (output.summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
-              << output.summary.accumulatedCost << ", bits " << output.summary.bitsTotal << "; results in " << outDir
+    const RunSummary summary = output.summary;
+    io::writeRunOutput(outDir, loaded.map.shape(), std::move(output));
+    std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": " << summary.steps << " steps, "
+              << (summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
+              << summary.accumulatedCost << ", bits " << summary.bitsTotal << "; results in " << outDir
               << std::endl;
     if (interrupted) return 130;
-    return output.summary.reachedGoal ? 0 : 4;
+    return summary.reachedGoal ? 0 : 4;
   } catch (const std::exception& e) {
     app::logError(e.what());
     return 2;

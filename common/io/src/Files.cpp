@@ -17,11 +17,15 @@ void setWarningHandler(std::function<void(const std::string&)> handler) { gWarn 
 void warn(const std::string& message) { gWarn(message); }
 
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  writeFileAtomically(path, [&bytes](std::ostream& out) { out << bytes; });
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot write");
-    out << bytes;
+    write(out);
     if (!out.flush()) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);

@@ -35,19 +35,18 @@ std::string stepsCsv(const std::vector<StepRecord>& steps) {
   return out.str();
 }
 
-std::string estimateCsv(const GridShape& grid, const std::vector<double>& values) {
-  std::ostringstream out;
+// Streamed to the file: on a 4096 x 4096 map the text is about 170 MB.
+void writeEstimateCsv(std::ostream& out, const GridShape& grid, const std::vector<double>& values) {
   out << std::setprecision(8);
   for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) out << (c ? "," : "") << values[static_cast<std::size_t>(r * grid.cols + c)];
+    for (int c = 0; c < grid.cols; ++c) out << (c ? "," : "") << values[static_cast<std::size_t>(r) * grid.cols + c];
     out << '\n';
   }
-  return out.str();
 }
 
 }  // namespace
 
-RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output) {
+RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output, std::vector<double> estimate) {
   const std::string title = runTitle(output.scenarioName, output.summary.framework, output.summary.seed);
   const int steps = static_cast<int>(output.steps.size());
   RunScene scene;
@@ -61,7 +60,7 @@ RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output) {
   }
   RunMoment moment;
   moment.step = steps;
-  moment.estimate = output.finalEstimate;
+  moment.estimate = std::move(estimate);
   moment.actorPath.push_back(scene.actorStart);
   for (int cell : output.actorTraversed) moment.actorPath.push_back(grid.cellAt(cell));
   moment.actor = moment.actorPath.back();
@@ -150,14 +149,16 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
   writeFileAtomically((dir / "sensor_summary.json").string(), j.dump(2) + "\n");
 }
 
-void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output) {
+void writeRunOutput(const std::string& folder, const GridShape& grid, RunOutput&& output) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
   if (error) throw std::runtime_error(folder + ": cannot create output folder: " + error.message());
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "steps.csv").string(), stepsCsv(output.steps));
-  writeFileAtomically((dir / "estimate.csv").string(), estimateCsv(grid, output.finalEstimate));
-  const std::vector<std::uint8_t> finalPng = encodePng(finalRunPicture(grid, output));
+  writeFileAtomically((dir / "estimate.csv").string(),
+                      [&](std::ostream& out) { writeEstimateCsv(out, grid, output.finalEstimate); });
+  // The estimate moves into the picture: on large maps a copy would be the run's memory peak.
+  const std::vector<std::uint8_t> finalPng = encodePng(finalRunPicture(grid, output, std::move(output.finalEstimate)));
   writeFileAtomically((dir / "final_map.png").string(), std::string(finalPng.begin(), finalPng.end()));
   writeFileAtomically((dir / "report.html").string(), runReportHtml(output, finalPng));
   if (output.source.loaded) writeFileAtomically((dir / kRunSourceFile).string(), runSourceJson(output));

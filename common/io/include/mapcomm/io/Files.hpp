@@ -2,6 +2,7 @@
 // Writing files: the one atomic-write scheme of the project, and the output-folder check every
 // program makes before any work.
 #include <functional>
+#include <ostream>
 #include <string>
 
 namespace mapcomm::io {
@@ -9,6 +10,8 @@ namespace mapcomm::io {
 /// Writes `bytes` to `path` through a temporary file beside it (`path` + ".tmp") and a rename,
 /// so that a reader never sees a half-written file. Throws std::runtime_error naming the file.
 void writeFileAtomically(const std::string& path, const std::string& bytes);
+/// The same, with the content streamed by `write` (a large file needs no copy in memory).
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Creates `folder` if needed and proves that a file can be written in it (a probe file, removed
 /// again). Throws std::invalid_argument naming `flag` (e.g. "--out") and the folder otherwise.

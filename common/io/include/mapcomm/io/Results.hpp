@@ -35,9 +35,10 @@ struct RunOutput {
 };
 
 /// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv, final_map.png,
-/// report.html and (when output.source.loaded is set) run.json.
-/// Throws std::runtime_error naming the file that could not be written.
-void writeRunOutput(const std::string& folder, const GridShape& grid, const RunOutput& output);
+/// report.html and (when output.source.loaded is set) run.json. Consumes `output` (its final
+/// estimate moves into the picture). Throws std::runtime_error naming the file that could not be
+/// written.
+void writeRunOutput(const std::string& folder, const GridShape& grid, RunOutput&& output);
 
 /// One abstraction the Sensor sent (a row of sensor_steps.csv).
 struct SensorStepRecord {
@@ -73,7 +74,7 @@ inline constexpr const char* kRunSourceFile = "run.json";
 inline constexpr const char* kRunSourceFormat = "mapcomm-run/1";
 std::string runSourceJson(const RunOutput& output);
 
-/// final_map.png: the final estimate with every layer of io::drawRunPicture.
-RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output);
+/// final_map.png: `estimate` (the run's final one) with every layer of io::drawRunPicture.
+RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output, std::vector<double> estimate);
 
 }  // namespace mapcomm::io
