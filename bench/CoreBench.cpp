@@ -158,14 +158,6 @@ void MarsScenarioAS(benchmark::State& state) {
 }
 BENCHMARK(MarsScenarioAS)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The Mars map scaled k times (each cell becomes k x k cells), positions and lawnmower lanes
-// scaled with it, the windows and T^S kept, written as a 16-bit PNG and loaded like any scenario
-// (the load, hash included, is timed). maxSteps 0: the scenario's default for the map.
-struct ScaledMars {
-  io::LoadedScenario loaded;
-  double loadMs = 0.0;  // loadScenario: YAML, PNG decoding, validation and the handshake hash
-  double hashMs = 0.0;  // the handshake hash alone (scenario, map values, codebook)
-};
 // Writes the Mars map scaled k times to `png`; returns the scenario overrides that scale the
 // positions and lanes with it (the windows and T^S kept).
 std::vector<std::string> writeScaledMars(int k, const std::string& png) {
@@ -192,7 +184,10 @@ std::vector<std::string> writeScaledMars(int k, const std::string& png) {
   };
 }
 
-ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
+// The Mars map scaled k times (each cell becomes k x k cells), positions and lawnmower lanes
+// scaled with it, the windows and T^S kept, written as a 16-bit PNG and loaded like any scenario
+// (LoadedScenario's loadMs and hashMs time it). maxSteps 0: the scenario's default for the map.
+io::LoadedScenario loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
   const std::string png = (std::filesystem::temp_directory_path() /
                            ("mapcomm-bench-mars-x" + std::to_string(k) + "-" + std::to_string(::getpid()) + ".png"))
                               .string();
@@ -200,19 +195,24 @@ ScaledMars loadScaledMars(int k, int maxSteps, bool envelope, bool costToGo) {
   overrides.push_back("actor.max_steps=" + std::to_string(maxSteps));
   overrides.push_back(std::string("decoder=") + (envelope ? "kalman" : "kalman-sparse"));
   overrides.push_back(std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra"));
-  ScaledMars out;
-  out.loaded = io::loadScenario(kMars, overrides);
-  out.loadMs = out.loaded.loadMs;
-  out.hashMs = out.loaded.hashMs;
+  io::LoadedScenario loaded = io::loadScenario(kMars, overrides);
   std::filesystem::remove(png);
-  return out;
+  return loaded;
 }
 
-void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProcessResult& r) {
-  report(state, r);
-  const double cells = mars.loaded.map.shape().cellCount();
+// One run on the Mars map scaled k times, the first maxSteps Actor steps (0: the default).
+// range(0): 1 for the envelope factorisation of M (decoder: kalman, the default), 0 for the sparse
+// LDL^T refactorised when M changed (kalman-sparse). range(1): 1 for planner.ties: cost-to-go, 0
+// for the default (PathPlanner's path).
+void runScaledMars(benchmark::State& state, int k, int maxSteps) {
+  const io::LoadedScenario mars = loadScaledMars(k, maxSteps, state.range(0) != 0, state.range(1) != 0);
+  CpuTimedRun run;
+  for (auto _ : state) run = runCpuTimed(mars.scenario, mars.map, mars.codebook);
+  report(state, run.result);
+  reportCpu(state, run);
+  const double cells = mars.map.shape().cellCount();
   state.counters["cells"] = cells;
-  state.counters["first_plan_ms"] = r.firstPlanMs;
+  state.counters["first_plan_ms"] = run.result.firstPlanMs;
   state.counters["map_load_ms"] = mars.loadMs;
   state.counters["map_hash_ms"] = mars.hashMs;
   state.counters["peak_rss_bytes_per_cell"] = peakRssMb() * 1024.0 * 1024.0 / cells;
@@ -220,26 +220,12 @@ void reportScaled(benchmark::State& state, const ScaledMars& mars, const InProce
   state.counters["planner_bytes_per_cell"] = IncrementalPlanner::bytesPerCell();
 }
 
-// 1024 x 1024 (k = 4), the whole run. range(0): 1 for the envelope factorisation of M (decoder:
-// kalman, the default), 0 for the sparse LDL^T refactorised when M changed (kalman-sparse).
-// range(1): 1 for planner.ties: cost-to-go, 0 for the default (PathPlanner's path).
-void Map1024AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(4, 0, state.range(0) != 0, state.range(1) != 0);
-  CpuTimedRun run;
-  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
-  reportScaled(state, mars, run.result);
-  reportCpu(state, run);
-}
+// 1024 x 1024 (k = 4), the whole run.
+void Map1024AS(benchmark::State& state) { runScaledMars(state, 4, 0); }
 BENCHMARK(Map1024AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// 4096 x 4096 (k = 16), the first 1500 Actor steps; range(0) and range(1) as Map1024AS's.
-void Map4096AS(benchmark::State& state) {
-  const ScaledMars mars = loadScaledMars(16, 1500, state.range(0) != 0, state.range(1) != 0);
-  CpuTimedRun run;
-  for (auto _ : state) run = runCpuTimed(mars.loaded.scenario, mars.loaded.map, mars.loaded.codebook);
-  reportScaled(state, mars, run.result);
-  reportCpu(state, run);
-}
+// 4096 x 4096 (k = 16), the first 1500 Actor steps.
+void Map4096AS(benchmark::State& state) { runScaledMars(state, 16, 1500); }
 BENCHMARK(Map4096AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):

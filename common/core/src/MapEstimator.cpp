@@ -202,7 +202,6 @@ void MapEstimator::solveEnvelope() {
       z_[p] = zOf(p);
       from = std::min(from, p);
     }
-  zStale_.clear();
   m_.factorise();
   const int lowest = m_.resolve(z_, from, envelopeSolve_);
   const Eigen::VectorXd& w = envelopeSolve_.solution;
@@ -248,6 +247,7 @@ void MapEstimator::solve() {
       markForReport(slot);
     }
   }
+  zStale_.clear();  // Envelope: used above; Sparse recomputes every z and needs no list
   meanDirty_ = false;
 }
 
