@@ -5,9 +5,19 @@ source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/resume_common.sh"
 timeout 120 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/base" > "$WORK/base.log" ||
   { cat "$WORK/base.log"; fail "uninterrupted mapcomm-run"; }
-"$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/run" --log-level debug --timeout 100 > "$WORK/run-1.log" &
+# The Sensor stops itself once it has sent abstraction 10 (the test-only stall point, SIGSTOP),
+# so that the kill comes mid-run however fast the run is: the Actor is then waiting in a later
+# exchange. The Actor has no point of that name.
+MAPCOMM_TEST_STALL=sent:10 "$BIN/mapcomm-run" "$SCENARIO" --framework as --seed $SEED --out "$WORK/run" --log-level debug \
+  --timeout 100 > "$WORK/run-1.log" &
 run=$!
-for _ in $(seq 600); do grep -q "^mapcomm-actor: debug: step 10 " "$WORK/run/actor.log" 2>/dev/null && break; sleep 0.02; done
+stopped=""
+for _ in $(seq 600); do
+  sensor=$(pgrep -P $run -f mapcomm-sensor || true)
+  [ -n "$sensor" ] && [ "$(ps -o stat= -p $sensor 2>/dev/null | cut -c1)" = T ] && { stopped=yes; break; }
+  sleep 0.02
+done
+[ -n "$stopped" ] || fail "the Sensor did not stop after abstraction 10"
 children=$(pgrep -P $run) || fail "mapcomm-run has no programs running"
 kill -KILL $children  # both programs at once (mapcomm-run goes on, and sees them die)
 set +e
