@@ -35,18 +35,18 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Act
         output.steps.push_back(done);
         if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.step));
         counters = step.counters;
-        if (out.state != SensorState::Done)
-          out.state = step.withoutSensor ? SensorState::Lost : step.applied ? SensorState::Paired : out.state;
+        if (out.state != LinkStatus::Done)
+          out.state = step.withoutSensor ? LinkStatus::Lost : step.applied ? LinkStatus::Paired : out.state;
         break;
       }
       case app::ActorRecord::Farewell:
-        out.state = SensorState::Done;
+        out.state = LinkStatus::Done;
         break;
       default:
         throw std::runtime_error(what + ": unknown record type " + std::to_string(record.type));
     }
   }
-  if (out.unpaired && out.state != SensorState::Done) out.state = SensorState::None;
+  if (out.unpaired && out.state != LinkStatus::Done) out.state = LinkStatus::None;
   return out;
 }
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "SensorState.hpp"
+#include "mapcomm/core/ActorLoop.hpp"
 #include "mapcomm/app/RunJournal.hpp"
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/io/Journal.hpp"
 #include "mapcomm/io/Results.hpp"
 
@@ -19,7 +19,7 @@ namespace mapcomm::actor {
 struct Replayed {
   std::optional<app::PairedRecord> paired;
   bool unpaired = false;  // the first handshake found no Sensor
-  SensorState state = SensorState::Paired;
+  LinkStatus state = LinkStatus::Paired;
   std::optional<std::uint32_t> lastApplied;  // the step of the last abstraction applied, if any
 };
 

@@ -19,7 +19,7 @@ SensorLink::SensorLink(transport::DdsSession& session, const ChannelParams& chan
     : session_(session), resend_(toMilliseconds(channel.resendSeconds)), silent_(toMilliseconds(channel.timeoutSeconds)),
       peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
 
-SensorLink::Outcome SensorLink::exchange(const PlanFrame& frame, const Apply& apply, bool untilGone) {
+SensorLink::Waited SensorLink::waitFor(const PlanFrame& frame, const Apply& apply, bool untilGone) {
   const auto start = steady_clock::now();
   auto deadline = start + peerTimeout_;
   const auto silentAt = start + silent_;
@@ -45,7 +45,7 @@ SensorLink::Outcome SensorLink::exchange(const PlanFrame& frame, const Apply& ap
         reject(frame.step, "an abstraction: " + rejection->reason);
       } else {
         lastApplied_ = packet.step;
-        return Outcome::Applied;
+        return Waited::Applied;
       }
     }
     if (untilGone && watch_.partnerGone()) break;
@@ -61,9 +61,23 @@ SensorLink::Outcome SensorLink::exchange(const PlanFrame& frame, const Apply& ap
       deadline = steady_clock::now() + peerTimeout_;
     }
   }
-  if (app::stopRequested()) return Outcome::Stopped;
+  if (app::stopRequested()) return Waited::Stopped;
   if (!counted) ++counters_.sensorTimeouts;
-  return Outcome::Silent;
+  return Waited::Silent;
+}
+
+ExchangeResult SensorLink::exchange(const PlanFrame& frame, const Apply& apply) {
+  switch (waitFor(frame, apply, false)) {
+    case Waited::Applied:
+      return ExchangeResult{ExchangeOutcome::Applied, session_.lastReceivedAbstractionBytes(), 0.0};
+    case Waited::Stopped:
+      return ExchangeResult{ExchangeOutcome::Stopped, 0, 0.0};
+    case Waited::Silent:
+      break;
+  }
+  app::logWarn("step " + std::to_string(frame.step) + ": no abstraction within --peer-timeout (" +
+               formatNumber(peerTimeout_.count() / 1000.0) + " s): the Sensor is gone, continuing uninformed until it returns");
+  return ExchangeResult{ExchangeOutcome::Silent, 0, 0.0};
 }
 
 bool SensorLink::probe(const PlanFrame& frame) {
@@ -81,12 +95,17 @@ bool SensorLink::probe(const PlanFrame& frame) {
     back = true;
   }
   if (!back) session_.sendPlan(frame);
+  if (back) app::logInfo("step " + std::to_string(frame.step) + ": the Sensor is back: exchanging again");
   return back;
 }
 
-void SensorLink::farewell(const PlanFrame& frame) {
+void SensorLink::farewell(const PlanFrame& frame, bool waitForBye) {
+  if (!waitForBye) {
+    session_.sendPlan(frame);  // once: a stalled Sensor may still read it
+    return;
+  }
   const int timeouts = counters_.sensorTimeouts;
-  exchange(
+  waitFor(
       frame,
       [&](const AbstractionPacket& packet) -> std::optional<Rejection> {
         if (packet.isBye()) return std::nullopt;

@@ -1,5 +1,5 @@
 #pragma once
-// The Actor's side of the conversation with its Sensor over DDS (docs/protocol.md): stop-and-wait
+// The Actor's link to its Sensor over DDS, a core SensorChannel (docs/protocol.md): stop-and-wait
 // with resends. One plan goes out, the link waits for the abstraction of the same step and hands
 // it to the caller to apply; resends, duplicates, rejected samples and sensor timeouts are counted
 // in the run's app::ActorCounters. Silence up to --peer-timeout is waited out; a Sensor back from
@@ -13,6 +13,7 @@
 #include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/core/Scenario.hpp"
+#include "mapcomm/core/SensorChannel.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/Handshake.hpp"
 
@@ -22,13 +23,8 @@ namespace mapcomm::actor {
 /// zero (0.0505 s -> 50 ms).
 std::chrono::milliseconds toMilliseconds(double seconds);
 
-class SensorLink {
+class SensorLink : public SensorChannel {
  public:
-  enum class Outcome { Applied, Silent, Stopped };
-
-  /// Accepts (std::nullopt) or rejects the abstraction of the plan's step. Called only for a
-  /// well-formed sample of the step being exchanged that is not the last one applied.
-  using Apply = std::function<std::optional<Rejection>(const AbstractionPacket&)>;
 
   /// `channel.resendSeconds` (s): the plan is sent again after this much silence;
   /// `channel.timeoutSeconds` (s): the silence after which one sensor timeout is counted;
@@ -43,25 +39,31 @@ class SensorLink {
   /// timeout once it has been silent for channel.timeout; when the Sensor comes back from a
   /// restart (PartnerWatch) the wait starts again.
   /// `untilGone`: also stop waiting once the Sensor has left (PartnerWatch::partnerGone).
-  /// Stopped: SIGINT/SIGTERM (app::stopRequested) ended the wait; Silent: --peer-timeout passed.
-  Outcome exchange(const PlanFrame& frame, const Apply& apply, bool untilGone = false);
+  /// Stopped: SIGINT/SIGTERM (app::stopRequested) ended the wait; Silent: --peer-timeout passed
+  /// (logged: the Actor goes on uninformed until the Sensor returns). Applied: cdr_bytes is the
+  /// size of the sample applied.
+  ExchangeResult exchange(const PlanFrame& frame, const Apply& apply) override;
 
   /// For a lost Sensor: true if it has shown itself since the last call (a restart, or any
   /// abstraction sample of the pair: it answered an earlier plan after a stall); else offers it
   /// this plan once, without waiting (the Sensor answers it if it is back; we see that next step).
-  bool probe(const PlanFrame& frame);
+  bool probe(const PlanFrame& frame) override;
 
-  /// Tells the Sensor it is no longer needed and waits for its "bye", like an exchange (a stalled
-  /// or restarting Sensor gets --peer-timeout), but not after the Sensor has left (it answered,
-  /// lingered and exited, and every bye was lost). `frame`: the Actor's finished plan. Leaves the
+  /// Tells the Sensor it is no longer needed. With `waitForBye` (a paired Sensor), waits for its
+  /// "bye" like an exchange (a stalled or restarting Sensor gets --peer-timeout), but not after
+  /// the Sensor has left (it answered, lingered and exited, and every bye was lost); without (a
+  /// lost Sensor), sends the finished plan once. `frame`: the Actor's finished plan. Leaves the
   /// sensor timeouts as they were (a lost bye changes nothing in the run).
-  void farewell(const PlanFrame& frame);
+  void farewell(const PlanFrame& frame, bool waitForBye) override;
 
   /// A resumed Actor: the step of the last abstraction it applied before the restart (from the
   /// journal), so that the Sensor's resend of it counts as a duplicate, not as a past step.
   void restoreLastApplied(std::optional<std::uint32_t> step) { lastApplied_ = step; }
 
  private:
+  enum class Waited { Applied, Silent, Stopped };
+  // The exchange's wait; `untilGone`: also stop once the Sensor has left (PartnerWatch::partnerGone).
+  Waited waitFor(const PlanFrame& frame, const Apply& apply, bool untilGone);
   void reject(std::uint32_t step, const std::string& what);  // counts and logs one rejected sample
 
   transport::DdsSession& session_;

@@ -18,7 +18,6 @@
 
 #include "JournalReplay.hpp"
 #include "SensorLink.hpp"
-#include "SensorState.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CrashPoint.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
@@ -28,7 +27,8 @@
 #include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/ActorAgent.hpp"
+#include "mapcomm/core/ActorLoop.hpp"
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
@@ -42,9 +42,9 @@ namespace {
 using actor::replay;
 using actor::Replayed;
 using actor::SensorLink;
-using actor::SensorState;
 using actor::toMilliseconds;
 using transport::Wait;
+
 
 // The program's one line on stdout, once its results are written in `outDir`: how the run
 // ended (`interrupted`: stopped by SIGINT/SIGTERM before the end) and the summary's figures.
@@ -65,7 +65,6 @@ int run(const app::RunOptions& options) {
                std::to_string(loaded.map.shape().cols) + " map, loaded in " + formatNumber(loaded.loadMs) +
                " ms (handshake hash " + formatNumber(loaded.hashMs) + " ms)");
   ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
-  const std::uint32_t horizon = static_cast<std::uint32_t>(scenario.sensor.horizon);
   const bool informedFramework = options.framework != Framework::Uninformed;
   transport::HelloInfo mine =
       transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
@@ -88,21 +87,21 @@ int run(const app::RunOptions& options) {
   if (options.viewPort) view = std::make_unique<app::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
 
   // The Sensor's side of the conversation; none in U.
-  SensorState state = informedFramework ? resumed.state : SensorState::None;
+  LinkStatus state = informedFramework ? resumed.state : LinkStatus::None;
   std::unique_ptr<transport::DdsSession> session;
   std::unique_ptr<transport::PartnerWatch> watch;
   std::unique_ptr<SensorLink> link;
   std::optional<std::uint32_t> sensorSeed;
   if (resumed.paired) sensorSeed = resumed.paired->partnerSeed;
   const int foreignBefore = counters.foreignSamples;
-  if (informedFramework && state != SensorState::None && state != SensorState::Done) {
+  if (informedFramework && state != LinkStatus::None && state != LinkStatus::Done) {
     session = std::make_unique<transport::DdsSession>(
         transport::Role::Actor, transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
     // A resumed Actor pairs only with its Sensor; one that had lost it looks only briefly (the
     // watch below takes the Sensor back whenever it returns).
     const std::uint32_t onlyPartner = resumed.paired ? resumed.paired->partnerNonce : 0;
     const milliseconds handshakeWait =
-        state == SensorState::Lost ? milliseconds(1000) : toMilliseconds(options.handshakeTimeoutSeconds);
+        state == LinkStatus::Lost ? milliseconds(1000) : toMilliseconds(options.handshakeTimeoutSeconds);
     const transport::HandshakeResult hello =
         transport::handshake(*session, mine, Wait::atMost(handshakeWait, app::stopRequested), onlyPartner);
     counters.rejectedSamples += hello.malformedHellos;
@@ -110,7 +109,7 @@ int run(const app::RunOptions& options) {
       app::logError("refusing the Sensor: " + hello.refusal);
       return 2;
     }
-    if (hello.outcome == transport::HandshakeOutcome::Stopped) state = SensorState::None;
+    if (hello.outcome == transport::HandshakeOutcome::Stopped) state = LinkStatus::None;
     std::uint32_t sessionId = resumed.paired ? resumed.paired->sessionId : 0;
     std::uint32_t partnerNonce = onlyPartner;
     if (hello.outcome == transport::HandshakeOutcome::Accepted) {
@@ -121,7 +120,7 @@ int run(const app::RunOptions& options) {
       if (!resumed.paired)
         journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Paired),
                               app::encodeRecord(app::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
-      state = SensorState::Paired;
+      state = LinkStatus::Paired;
       app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework +
                    ", session " + std::to_string(hello.session) + ")" +
                    (journal.resumed ? ", resuming at step " + std::to_string(mine.step) : std::string()));
@@ -132,16 +131,16 @@ int run(const app::RunOptions& options) {
       if (!resumed.paired) {
         ++counters.sensorTimeouts;
         journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Unpaired), {});
-        state = SensorState::None;
+        state = LinkStatus::None;
         app::logWarn("no Sensor answered within " + formatNumber(options.handshakeTimeoutSeconds) +
                      " s: continuing uninformed");
       } else {
-        if (state == SensorState::Paired) ++counters.sensorTimeouts;
-        state = SensorState::Lost;
+        if (state == LinkStatus::Paired) ++counters.sensorTimeouts;
+        state = LinkStatus::Lost;
         app::logWarn("the Sensor of this run did not answer: continuing uninformed until it returns");
       }
     }
-    if (state == SensorState::Paired || state == SensorState::Lost) {
+    if (state == LinkStatus::Paired || state == LinkStatus::Lost) {
       watch = std::make_unique<transport::PartnerWatch>(
           *session, hello.mine, partnerNonce, sessionId,
           hello.outcome == transport::HandshakeOutcome::Accepted ? std::optional<transport::ParticipantKey>(hello.peerKey)
@@ -153,15 +152,11 @@ int run(const app::RunOptions& options) {
   auto appendJournal = [&](app::ActorRecord type, const std::vector<std::uint8_t>& data) {
     journal.writer.append(static_cast<std::uint8_t>(type), data);
   };
-  auto sayFarewell = [&]() {
-    if (state == SensorState::Paired) {
-      link->farewell(actor.encodePlan(actor.finishedPacket()));
-    } else if (state == SensorState::Lost) {
-      session->sendPlan(actor.encodePlan(actor.finishedPacket()));  // once: a stalled Sensor may still read it
-    }
-    if (state == SensorState::Paired || state == SensorState::Lost) appendJournal(app::ActorRecord::Farewell, {});
-    state = SensorState::Done;
-  };
+  ActorLoop::Hooks hooks;
+  hooks.farewellSaid = [&]() { appendJournal(app::ActorRecord::Farewell, {}); };
+  hooks.exchangesDone = [](std::uint32_t step) { app::crashPoint("step", step); };
+  ActorLoop loop(actor, hooks);
+  if (informedFramework) loop.addSensor(link.get(), state);
 
   // On a terminal only: mapcomm-run hands its own stderr over as --progress-fd (the Actor's
   // stderr is its log file there).
@@ -169,53 +164,23 @@ int run(const app::RunOptions& options) {
   app::Progress progress(progressStream);
   long long bitsSoFar = 0;
   for (const StepRecord& done : output.steps) bitsSoFar += done.bits;  // replayed from the journal
-  while (!actor.done() && !app::stopRequested()) {
-    if (static_cast<std::uint32_t>(actor.step()) >= horizon) sayFarewell();  // past the Sensor's horizon
-    const bool resync = state == SensorState::Lost && options.framework == Framework::WireAware;
-    if (resync) actor.exchangeNow();
-    const PlanPacket plan = actor.beginStep();
-    std::size_t serialized = 0;
-    bool withoutSensor = false, stoppedInStep = false;
-    std::optional<AbstractionPacket> applied;
-    if (state == SensorState::Lost && link->probe(actor.encodePlan(plan))) {
-      state = SensorState::Paired;
-      app::logInfo("step " + std::to_string(plan.step) + ": the Sensor is back: exchanging again");
-    }
-    if (state == SensorState::Paired && actor.exchangeDue()) {
-      const SensorLink::Outcome outcome = link->exchange(actor.encodePlan(plan), [&](const AbstractionPacket& packet) {
-        std::optional<Rejection> rejection = actor.applyAbstraction(packet);
-        if (!rejection) applied = packet;
-        return rejection;
-      });
-      stoppedInStep = outcome == SensorLink::Outcome::Stopped;
-      if (outcome == SensorLink::Outcome::Applied) {
-        serialized = session->lastReceivedAbstractionBytes();
-      } else if (outcome == SensorLink::Outcome::Silent) {
-        state = SensorState::Lost;
-        app::logWarn("step " + std::to_string(plan.step) + ": no abstraction within --peer-timeout (" +
-                     formatNumber(options.peerTimeoutSeconds) +
-                     " s): the Sensor is gone, continuing uninformed until it returns");
-      }
-    }
-    if (informedFramework && plan.step < horizon && (state == SensorState::Lost || state == SensorState::None))
-      withoutSensor = true;
-    app::crashPoint("step", plan.step);
-    StepRecord record = actor.endStep();
-    record.cdrBytes = serialized;
+  while (!loop.done() && !app::stopRequested()) {
+    const LoopStep step = loop.step();
+    const StepRecord& record = step.record;
     app::ActorStepRecord journaled;
-    journaled.step = plan.step;
-    journaled.resync = resync;
-    journaled.withoutSensor = withoutSensor;
-    journaled.applied = applied;
-    journaled.cdrBytes = static_cast<std::uint32_t>(serialized);
+    journaled.step = step.plan.step;
+    journaled.resync = step.resync;
+    journaled.withoutSensor = step.withoutSensor;
+    journaled.applied = step.applied;
+    journaled.cdrBytes = static_cast<std::uint32_t>(record.cdrBytes);
     counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
     journaled.counters = counters;
     // A step cut short by SIGINT/SIGTERM goes into the results as before, not into the journal:
     // a --resume runs it again, with its exchange.
-    if (!stoppedInStep) appendJournal(app::ActorRecord::Step, app::encodeRecord(journaled));
-    if (withoutSensor) gapSteps.push_back(static_cast<int>(plan.step));
+    if (!step.stopped) appendJournal(app::ActorRecord::Step, app::encodeRecord(journaled));
+    if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.plan.step));
     output.steps.push_back(record);
-    if (view) view->publish(actor, plan, record);
+    if (view) view->publish(actor, step.plan, record);
     bitsSoFar += record.bits;
     const Cell at = actor.position(), goal = actor.goal();
     progress.update(record.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bitsSoFar);
@@ -225,7 +190,7 @@ int run(const app::RunOptions& options) {
   }
   if (actor.done()) {
     app::crashPoint("done");
-    sayFarewell();  // the Sensor may stop early
+    loop.finish();  // the Sensor may stop early
   }
 
   const bool interrupted = app::stopRequested() && !actor.done();

@@ -21,6 +21,7 @@
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/core/Abstraction.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/core/IncrementalPlanner.hpp"
 #include "mapcomm/io/MapImage.hpp"

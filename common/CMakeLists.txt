@@ -1,7 +1,9 @@
 # The estimation and planning core: Eigen and the standard library only.
 add_library(mapcomm_core
   core/src/Abstraction.cpp
-  core/src/Agents.cpp
+  core/src/ActorLoop.cpp
+  core/src/ActorAgent.cpp
+  core/src/SensorAgent.cpp
   core/src/BitPacking.cpp
   core/src/Codebook.cpp
   core/src/Encoder.cpp
@@ -9,9 +11,11 @@ add_library(mapcomm_core
   core/src/GridMap.cpp
   core/src/IncrementalPlanner.cpp
   core/src/InProcessRun.cpp
+  core/src/InProcessSensorChannel.cpp
   core/src/MapEstimator.cpp
   core/src/PathPlanner.cpp
   core/src/PathWeights.cpp
+  core/src/PlanResponder.cpp
   core/src/PayloadCoding.cpp
   core/src/PlanCoding.cpp
   core/src/WireAwareEncoder.cpp

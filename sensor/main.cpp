@@ -16,7 +16,8 @@
 #include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/PlanResponder.hpp"
+#include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/io/Results.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
@@ -40,24 +41,17 @@ struct SensorCounters {
   int resends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
 };
 
-// A plan after our last abstraction that does not acknowledge it: the Actor went on without it
-// (we were silent or gone), so the next exchange that abstraction named (ASW) does not hold.
-bool skippedOurLast(const std::optional<AbstractionPacket>& last, const PlanPacket& plan) {
-  return last && plan.step > last->step && plan.ackedStep != last->step;
-}
-
 // What a resumed Sensor rebuilt from its journal.
 struct Replayed {
   std::optional<app::PairedRecord> paired;
-  std::optional<AbstractionPacket> answered;  // the last abstraction it sent (or was about to)
-  bool actorFinished = false;                 // the Actor's finished plan had come
+  bool actorFinished = false;  // the Actor's finished plan had come
 };
 
 // Replays the journal's answered plans through `sensor` (docs/protocol.md, "Restart"): the same
 // plans in the same order give the same mirror, noise stream and abstractions, checked against
 // the CRC of each abstraction sent. Throws std::runtime_error naming the journal on any mismatch.
-Replayed replay(const io::JournalContents& journal, const std::string& path, SensorAgent& sensor,
-                std::vector<io::SensorStepRecord>& steps) {
+Replayed replay(const io::JournalContents& journal, const std::string& path, PlanResponder& responder,
+                const SensorAgent& sensor, std::vector<io::SensorStepRecord>& steps) {
   Replayed out;
   for (std::size_t i = 0; i < journal.records.size(); ++i) {
     const io::JournalRecord& record = journal.records[i];
@@ -68,20 +62,18 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Sen
         break;
       case app::SensorRecord::Answered: {
         const app::SensorAnsweredRecord answered = app::decodeSensorAnsweredRecord(record, what);
-        PlanPacket plan;
-        if (auto problem = sensor.decodePlan(answered.plan, plan))
-          throw std::runtime_error(what + ": the journaled plan does not decode again: " + problem->reason);
-        if ((plan.step < sensor.nextExchange() && !skippedOurLast(out.answered, plan)) ||
-            plan.step >= static_cast<std::uint32_t>(sensor.horizon()) || !out.paired)
-          throw std::runtime_error(what + ": a plan for step " + std::to_string(plan.step) + " out of order");
-        const AbstractionPacket packet = sensor.respond(plan);
+        if (!out.paired) throw std::runtime_error(what + ": an answered plan before the pairing");
+        const PlanReply reply = responder.handle(answered.plan);
+        if (reply.kind != PlanReply::Kind::Answer)
+          throw std::runtime_error(what + ": the journaled plan for step " + std::to_string(answered.plan.step) +
+                                   " does not replay as a new plan" + (reply.reason.empty() ? "" : ": " + reply.reason));
+        const AbstractionPacket& packet = reply.packet;
         if (app::payloadCrc(packet.payload) != answered.payloadCrc)
-          throw std::runtime_error(what + ": replaying step " + std::to_string(plan.step) +
+          throw std::runtime_error(what + ": replaying step " + std::to_string(packet.step) +
                                    " gave another abstraction than the one sent (another build or scenario files?)");
         const std::size_t serialized = transport::serializedSize(transport::toWire(out.paired->sessionId, packet));
         steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                    serialized, answered.encoderMs, sensor.lastCosts()});
-        out.answered = packet;
         break;
       }
       case app::SensorRecord::Finished:
@@ -112,9 +104,10 @@ int run(const app::RunOptions& options) {
   mine.nonce = journal.header.nonce;
   SensorCounters counters;
   std::vector<io::SensorStepRecord> steps;
+  PlanResponder responder(sensor);
   Replayed resumed;
   if (journal.resumed) {
-    resumed = replay(*journal.resumed, journal.writer.path(), sensor, steps);
+    resumed = replay(*journal.resumed, journal.writer.path(), responder, sensor, steps);
     mine.step = sensor.nextExchange();
     app::logInfo("replayed " + std::to_string(steps.size()) + " answered plans; next step " + std::to_string(mine.step));
   }
@@ -164,13 +157,11 @@ int run(const app::RunOptions& options) {
   const milliseconds resend = toMilliseconds(scenario.channel.resendSeconds);
   const milliseconds farewellLinger = 4 * resend;  // after the finished plan: answer its resends
   const milliseconds watchPeriod = 2 * resend;     // while no plan comes: how often to look for a restarted Actor
-  const std::uint32_t horizon = static_cast<std::uint32_t>(sensor.horizon());
   transport::PartnerWatch watch(session, hello.mine, hello.peer.nonce, hello.session, hello.peerKey);
-  std::optional<AbstractionPacket> answered = resumed.answered;  // the last abstraction sent, until acknowledged
   milliseconds backstop = 2 * resend;        // doubles after each unprompted resend
   auto resendAt = steady_clock::time_point::max();  // armed by a send (not by a replay)
   auto lastPlan = steady_clock::now();
-  bool lostActor = false, actorFinished = false;
+  bool lostActor = false;
   auto sendAbstraction = [&](const AbstractionPacket& packet) {
     session.sendAbstraction(packet);
     resendAt = steady_clock::now() + backstop;
@@ -178,6 +169,7 @@ int run(const app::RunOptions& options) {
   while (!app::stopRequested()) {
     PlanFrame frame;
     // After the Actor's finished plan, linger only to answer its resends (our bye may be lost).
+    const bool actorFinished = responder.actorFinished();
     const auto idleLimit = lastPlan + (actorFinished ? farewellLinger : peerTimeout);
     const auto until = std::min({resendAt, idleLimit, steady_clock::now() + watchPeriod});
     const transport::ReceiveStatus status = session.receivePlan(frame, Wait{until, app::stopRequested});
@@ -192,53 +184,47 @@ int run(const app::RunOptions& options) {
         lostActor = !actorFinished;
         break;
       }
-      if (answered && steady_clock::now() >= resendAt) {  // no plan acknowledged it: resend, less often each time
+      if (responder.unacknowledged() && steady_clock::now() >= resendAt) {  // no plan acknowledged it: resend, less often each time
         ++counters.resends;
         backstop *= 2;
-        sendAbstraction(*answered);
+        sendAbstraction(*responder.unacknowledged());
       }
       continue;
     }
-    PlanPacket plan;
-    std::optional<Rejection> problem;
-    if (status.code == ReceiveCode::Malformed) problem = Rejection{status.error};
-    else problem = sensor.decodePlan(frame, plan);
-    if (problem) {
+    if (status.code == ReceiveCode::Malformed) {
       ++counters.rejected;
-      app::logWarn("rejected a plan: " + problem->reason);
+      app::logWarn("rejected a plan: " + status.error);
       continue;
+    }
+    const PlanReply reply = responder.handle(frame);
+    switch (reply.kind) {
+      case PlanReply::Kind::Reject:
+        if (reply.decoded) lastPlan = steady_clock::now();  // a stale plan is still a sign of life
+        ++counters.rejected;
+        app::logWarn("rejected " + reply.reason);
+        continue;
+      case PlanReply::Kind::Ignore:
+        lastPlan = steady_clock::now();
+        continue;
+      case PlanReply::Kind::Bye:
+        lastPlan = steady_clock::now();
+        if (reply.firstBye) journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Finished), {});
+        session.sendAbstraction(reply.packet);  // bye; again for every resent finished plan
+        continue;
+      case PlanReply::Kind::Resend:  // our abstraction was lost: send it again as it was
+        lastPlan = steady_clock::now();
+        ++counters.duplicates;
+        ++counters.resends;
+        sendAbstraction(reply.packet);
+        continue;
+      case PlanReply::Kind::Answer:
+        break;
     }
     lastPlan = steady_clock::now();
-    if (plan.finished) {
-      if (!actorFinished) journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Finished), {});
-      session.sendAbstraction(AbstractionPacket{plan.step, {}});  // bye; again for every resent finished plan
-      actorFinished = true;
-      answered.reset();
-      continue;
-    }
-    if (actorFinished) continue;
-    if (answered && plan.step == answered->step) {  // our abstraction was lost: send it again as it was
-      ++counters.duplicates;
-      ++counters.resends;
-      sendAbstraction(*answered);
-      continue;
-    }
-    const std::uint32_t expected = sensor.nextExchange();
-    if (plan.step < expected && !skippedOurLast(answered, plan)) {
-      ++counters.rejected;
-      app::logWarn("rejected a plan for the past step " + std::to_string(plan.step) + " (expected " +
-                   std::to_string(expected) + ")");
-      continue;
-    }
-    if (plan.step >= horizon) {
-      ++counters.rejected;
-      app::logWarn("rejected a plan for step " + std::to_string(plan.step) + ": beyond the horizon " + std::to_string(horizon));
-      continue;
-    }
-    if (plan.step != expected)  // the Actor went on without us (we were silent or gone): join it there
-      app::logInfo("the Actor is at step " + std::to_string(plan.step) + " (expected " + std::to_string(expected) +
+    const AbstractionPacket& packet = reply.packet;
+    if (reply.joined)  // the Actor went on without us (we were silent or gone): join it there
+      app::logInfo("the Actor is at step " + std::to_string(packet.step) + " (expected " + std::to_string(reply.expected) +
                    "): it went on without the Sensor; answering from there");
-    const AbstractionPacket packet = sensor.respond(plan);
     // Durable before it is sent: a restarted Sensor must know every abstraction the Actor may hold.
     journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Answered),
                           app::encodeRecord(app::SensorAnsweredRecord{frame, sensor.lastEncoderMs(), app::payloadCrc(packet.payload)}));
@@ -246,19 +232,18 @@ int run(const app::RunOptions& options) {
     backstop = 2 * resend;
     sendAbstraction(packet);
     app::crashPoint("sent", packet.step);
-    answered = packet;
     steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     app::logDebug("answered step " + std::to_string(packet.step) + " theta " + std::to_string(sensor.lastTheta()));
   }
   counters.rejected += watch.malformedHellos();
-  writeOutput(lostActor && !actorFinished, session.foreignSamples());
+  writeOutput(lostActor, session.foreignSamples());
   app::logInfo("journal: " + app::journalCost(journal.writer));
   if (app::stopRequested()) {
     std::cout << "mapcomm-sensor: interrupted after " << steps.size() << " abstractions" << std::endl;
     return 130;
   }
-  if (lostActor && !actorFinished) {
+  if (lostActor) {
     app::logError("lost the Actor: no plan for step " + std::to_string(sensor.nextExchange()) + " within " +
                   formatNumber(options.peerTimeoutSeconds) + " s");
     return 3;

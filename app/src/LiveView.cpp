@@ -268,7 +268,7 @@ LiveView::~LiveView() {
 int LiveView::port() const { return impl_->port; }
 
 void LiveView::publish(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
-  std::vector<double> estimate = io::estimateOf(actor);
+  std::vector<double> estimate = actor.decoder().projectedMean();
   std::vector<Cell> path = io::planFrom(plan, actor.position());
   {
     std::lock_guard<std::mutex> lock(impl_->handover);

@@ -7,6 +7,7 @@
 #include "TinyScenario.hpp"
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 namespace mapcomm {

@@ -13,7 +13,8 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/ActorAgent.hpp"
+#include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/core/Codebook.hpp"
 #include "mapcomm/core/PlanCoding.hpp"
 #include "mapcomm/io/MapImage.hpp"

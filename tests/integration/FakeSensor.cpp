@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "DdsSessionTestAccess.hpp"
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/Handshake.hpp"

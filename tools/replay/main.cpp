@@ -61,7 +61,7 @@ int replay(const ReplaySettings& settings) {
     io::advanceMoment(moment, record, actor.position(), io::planFrom(plan, actor.position()), actor.accumulatedCost());
     const bool lastStep = record.step == total - 1;
     if (record.step % settings.stepsPerFrame == 0 || lastStep) {
-      moment.estimate = io::estimateOf(actor);
+      moment.estimate = actor.decoder().projectedMean();
       last = io::drawRunPicture(scene, moment, options);
       writer->addFrame(last);
       ++frames;

@@ -242,7 +242,6 @@ void advanceMoment(RunMoment& moment, const StepRecord& record, const Cell& acto
   moment.reachedGoal = actorNow == record.goal;
 }
 
-std::vector<double> estimateOf(ActorAgent& actor) { return actor.decoder().projectedMean(); }
 
 std::vector<Cell> planFrom(const PlanPacket& plan, const Cell& actorNow) {
   std::vector<Cell> path = plan.path;

@@ -1,4 +1,4 @@
-// Fuzzes decodeAbstraction (common/core/Agents.hpp), the Actor's decoder of the abstraction
+// Fuzzes decodeAbstraction (common/core/PayloadCoding.hpp), the Actor's decoder of the abstraction
 // payload, against the 7 x 7 codebook of scenarios/templates (10 templates, n_a = 4, n_m = 12) on
 // a 20 x 24 grid, so that windows clipped at every edge are reached.
 // Input: byte 0 = framework (even: AS, odd: FI), byte 1 = sensor row, byte 2 = sensor column
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "../FuzzSupport.hpp"
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/PayloadCoding.hpp"
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/core/Codebook.hpp"
 

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 namespace mapcomm::app {

@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 
 namespace mapcomm {

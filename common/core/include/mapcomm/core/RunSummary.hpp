@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/StepRecord.hpp"
 
 namespace mapcomm {
 

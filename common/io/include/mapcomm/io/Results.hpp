@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/StepRecord.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/io/Files.hpp"

@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "mapcomm/core/Agents.hpp"
+#include "mapcomm/core/Messages.hpp"
+#include "mapcomm/core/StepRecord.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -75,10 +76,6 @@ std::string runTitle(const std::string& scenarioName, const std::string& framewo
 /// the plan it holds, and the step's record (counters, template, the Sensor's position).
 void advanceMoment(RunMoment& moment, const StepRecord& record, const Cell& actorNow, std::vector<Cell> plan,
                    double accumulatedCost);
-
-/// The estimate the pictures draw: the one place where the views (live view, replay) read the
-/// Actor's estimate, through its decoder's public API.
-std::vector<double> estimateOf(ActorAgent& actor);
 
 /// The plan the Actor sent at the start of a step (from the position before its move), started
 /// where the Actor stands now.

@@ -1,0 +1,68 @@
+#include "mapcomm/core/ActorLoop.hpp"
+
+#include <stdexcept>
+
+namespace mapcomm {
+
+ActorLoop::ActorLoop(ActorAgent& actor, Hooks hooks) : actor_(actor), hooks_(std::move(hooks)) {}
+
+void ActorLoop::addSensor(SensorChannel* channel, LinkStatus status) {
+  if (links_.size() >= actor_.sensorCount())
+    throw std::logic_error("ActorLoop: more Sensors than the Actor exchanges with");
+  if (!channel && status != LinkStatus::None && status != LinkStatus::Done)
+    throw std::logic_error("ActorLoop: a Paired or Lost Sensor needs a channel");
+  links_.push_back(Link{channel, status});
+}
+
+void ActorLoop::farewell(std::size_t sensor) {
+  Link& link = links_[sensor];
+  if (link.status == LinkStatus::Paired || link.status == LinkStatus::Lost) {
+    // A lost Sensor gets the finished plan once: a stalled one may still read it.
+    link.channel->farewell(actor_.encodePlan(actor_.finishedPacket(sensor), sensor), link.status == LinkStatus::Paired);
+    if (hooks_.farewellSaid) hooks_.farewellSaid();
+  }
+  link.status = LinkStatus::Done;
+}
+
+LoopStep ActorLoop::step() {
+  if (links_.size() != actor_.sensorCount()) throw std::logic_error("ActorLoop: a Sensor of the Actor has no link");
+  LoopStep out;
+  const std::uint32_t step = static_cast<std::uint32_t>(actor_.step());
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (step >= actor_.sensorHorizon(i)) farewell(i);
+    if (links_[i].status == LinkStatus::Lost && actor_.framework() == Framework::WireAware) {
+      actor_.exchangeNow(i);
+      out.resync = true;
+    }
+  }
+  out.plan = actor_.beginStep();
+  ExchangeResult exchanged;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    Link& link = links_[i];
+    const PlanPacket plan = i == 0 ? out.plan : actor_.planFor(i);
+    if (link.status == LinkStatus::Lost && link.channel->probe(actor_.encodePlan(plan, i))) link.status = LinkStatus::Paired;
+    if (link.status == LinkStatus::Paired && actor_.exchangeDue(i)) {
+      const ExchangeResult result = link.channel->exchange(actor_.encodePlan(plan, i), [&](const AbstractionPacket& packet) {
+        std::optional<Rejection> rejection = actor_.applyAbstraction(packet, i);
+        if (!rejection) out.applied = packet;
+        return rejection;
+      });
+      if (result.outcome == ExchangeOutcome::Stopped) out.stopped = true;
+      if (result.outcome == ExchangeOutcome::Applied) exchanged = result;
+      if (result.outcome == ExchangeOutcome::Silent) link.status = LinkStatus::Lost;
+    }
+    if (step < actor_.sensorHorizon(i) && (link.status == LinkStatus::Lost || link.status == LinkStatus::None))
+      out.withoutSensor = true;
+  }
+  if (hooks_.exchangesDone) hooks_.exchangesDone(step);
+  out.record = actor_.endStep();
+  out.record.cdrBytes = exchanged.cdrBytes;
+  out.record.encoderMs = exchanged.encoderMs;
+  return out;
+}
+
+void ActorLoop::finish() {
+  for (std::size_t i = 0; i < links_.size(); ++i) farewell(i);
+}
+
+}  // namespace mapcomm
