@@ -9,27 +9,28 @@
 //             2 bad input, refused peer or a journal of another run, 130 stopped by SIGINT/SIGTERM
 //             (results written).
 //
-// This file holds the program's loop (run) and main; the exchange with the Sensor is SensorLink
-// (SensorLink.hpp), the replay of the journal on --resume JournalReplay.hpp.
+// This file holds the program's loop (run) and main; the exchange with the Sensor is DdsSensorChannel
+// (DdsSensorChannel.hpp), the replay of the journal on --resume JournalReplay.hpp.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
-#include "JournalReplay.hpp"
-#include "SensorLink.hpp"
+#include "mapcomm/runtime/ActorJournalReplay.hpp"
+#include "mapcomm/runtime/DdsSensorChannel.hpp"
 #include "mapcomm/app/Allocator.hpp"
-#include "mapcomm/app/CrashPoint.hpp"
+#include "mapcomm/runtime/CrashPoint.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
-#include "mapcomm/app/LiveView.hpp"
+#include "mapcomm/view/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/Progress.hpp"
-#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/runtime/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/core/ActorLoop.hpp"
 #include "mapcomm/io/Results.hpp"
+#include "mapcomm/view/RunFiles.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/Handshake.hpp"
@@ -39,17 +40,17 @@ using namespace std::chrono;
 
 namespace {
 
-using actor::replay;
-using actor::Replayed;
-using actor::SensorLink;
-using actor::toMilliseconds;
+using runtime::replayActorJournal;
+using runtime::ActorReplayed;
+using runtime::DdsSensorChannel;
+using app::toMilliseconds;
 using transport::Wait;
 
 
 // The program's one line on stdout, once its results are written in `outDir`: how the run
 // ended (`interrupted`: stopped by SIGINT/SIGTERM before the end) and the summary's figures.
 void printOutcome(const RunSummary& s, bool interrupted, const std::string& outDir) {
-  std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << s.framework << ", seed "
+  std::cout << "mapcomm-actor: " << (interrupted ? "interrupted" : "done") << ", framework " << toString(s.framework) << ", seed "
             << s.seed << ": " << s.steps << " steps, " << (s.reachedGoal ? "reached the goal" : "did NOT reach the goal")
             << ", cost " << s.accumulatedCost << ", bits " << s.bitsTotal << ", cdr bytes " << s.cdrBytesTotal
             << ", messages " << s.messages << ", rejected " << s.rejectedSamples << ", sensor timeouts "
@@ -69,28 +70,28 @@ int run(const app::RunOptions& options) {
   transport::HelloInfo mine =
       transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
   // The journal first, before any hello: a restart then always reuses the nonce the Sensor saw.
-  app::OpenedJournal journal = app::openRunJournal(
+  runtime::OpenedJournal journal = runtime::openRunJournal(
       options, io::JournalHeader{"actor", loaded.hash, options.seed, mine.framework, options.session, mine.nonce});
   mine.nonce = journal.header.nonce;
 
   io::RunOutput output;
   output.scenarioName = scenario.name;
-  app::ActorCounters counters;
+  runtime::ActorCounters counters;
   std::vector<int> gapSteps;  // steps without a Sensor (summary.json sensor_gaps)
-  Replayed resumed;
+  ActorReplayed resumed;
   if (journal.resumed) {
-    resumed = replay(*journal.resumed, journal.writer.path(), actor, output, gapSteps, counters);
+    resumed = replayActorJournal(*journal.resumed, journal.writer.path(), actor, output, gapSteps, counters);
     mine.step = static_cast<std::uint32_t>(actor.step());
     app::logInfo("replayed " + std::to_string(output.steps.size()) + " steps; resuming at step " + std::to_string(mine.step));
   }
-  std::unique_ptr<app::LiveView> view;
-  if (options.viewPort) view = std::make_unique<app::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
+  std::unique_ptr<view::LiveView> view;
+  if (options.viewPort) view = std::make_unique<view::LiveView>(options.viewPort, loaded, options.framework, options.seed, options.viewStepMs);
 
   // The Sensor's side of the conversation; none in U.
   LinkStatus state = informedFramework ? resumed.state : LinkStatus::None;
   std::unique_ptr<transport::DdsSession> session;
   std::unique_ptr<transport::PartnerWatch> watch;
-  std::unique_ptr<SensorLink> link;
+  std::unique_ptr<DdsSensorChannel> link;
   std::optional<std::uint32_t> sensorSeed;
   if (resumed.paired) sensorSeed = resumed.paired->partnerSeed;
   const int foreignBefore = counters.foreignSamples;
@@ -113,13 +114,13 @@ int run(const app::RunOptions& options) {
     std::uint32_t sessionId = resumed.paired ? resumed.paired->sessionId : 0;
     std::uint32_t partnerNonce = onlyPartner;
     if (hello.outcome == transport::HandshakeOutcome::Accepted) {
-      app::crashPoint("handshake");
+      runtime::crashPoint("handshake");
       sensorSeed = hello.peer.seed;
       sessionId = hello.session;
       partnerNonce = hello.peer.nonce;
       if (!resumed.paired)
-        journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Paired),
-                              app::encodeRecord(app::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
+        journal.writer.append(static_cast<std::uint8_t>(runtime::ActorRecord::Paired),
+                              runtime::encodeRecord(runtime::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
       state = LinkStatus::Paired;
       app::logInfo("Sensor found (scenario '" + hello.peer.scenarioName + "', framework " + hello.peer.framework +
                    ", session " + std::to_string(hello.session) + ")" +
@@ -130,7 +131,7 @@ int run(const app::RunOptions& options) {
     } else if (hello.outcome == transport::HandshakeOutcome::NoPeer) {
       if (!resumed.paired) {
         ++counters.sensorTimeouts;
-        journal.writer.append(static_cast<std::uint8_t>(app::ActorRecord::Unpaired), {});
+        journal.writer.append(static_cast<std::uint8_t>(runtime::ActorRecord::Unpaired), {});
         state = LinkStatus::None;
         app::logWarn("no Sensor answered within " + formatNumber(options.handshakeTimeoutSeconds) +
                      " s: continuing uninformed");
@@ -145,16 +146,16 @@ int run(const app::RunOptions& options) {
           *session, hello.mine, partnerNonce, sessionId,
           hello.outcome == transport::HandshakeOutcome::Accepted ? std::optional<transport::ParticipantKey>(hello.peerKey)
                                                                  : std::nullopt);
-      link = std::make_unique<SensorLink>(*session, scenario.channel, toMilliseconds(options.peerTimeoutSeconds), counters, *watch);
+      link = std::make_unique<DdsSensorChannel>(*session, scenario.channel, toMilliseconds(options.peerTimeoutSeconds), counters, *watch);
       link->restoreLastApplied(resumed.lastApplied);
     }
   }
-  auto appendJournal = [&](app::ActorRecord type, const std::vector<std::uint8_t>& data) {
+  auto appendJournal = [&](runtime::ActorRecord type, const std::vector<std::uint8_t>& data) {
     journal.writer.append(static_cast<std::uint8_t>(type), data);
   };
   ActorLoop::Hooks hooks;
-  hooks.farewellSaid = [&]() { appendJournal(app::ActorRecord::Farewell, {}); };
-  hooks.exchangesDone = [](std::uint32_t step) { app::crashPoint("step", step); };
+  hooks.farewellSaid = [&]() { appendJournal(runtime::ActorRecord::Farewell, {}); };
+  hooks.exchangesDone = [](std::uint32_t step) { runtime::crashPoint("step", step); };
   ActorLoop loop(actor, hooks);
   if (informedFramework) loop.addSensor(link.get(), state);
 
@@ -167,7 +168,7 @@ int run(const app::RunOptions& options) {
   while (!loop.done() && !app::stopRequested()) {
     const LoopStep step = loop.step();
     const StepRecord& record = step.record;
-    app::ActorStepRecord journaled;
+    runtime::ActorStepRecord journaled;
     journaled.step = step.plan.step;
     journaled.resync = step.resync;
     journaled.withoutSensor = step.withoutSensor;
@@ -177,7 +178,7 @@ int run(const app::RunOptions& options) {
     journaled.counters = counters;
     // A step cut short by SIGINT/SIGTERM goes into the results as before, not into the journal:
     // a --resume runs it again, with its exchange.
-    if (!step.stopped) appendJournal(app::ActorRecord::Step, app::encodeRecord(journaled));
+    if (!step.stopped) appendJournal(runtime::ActorRecord::Step, runtime::encodeRecord(journaled));
     if (step.withoutSensor) gapSteps.push_back(static_cast<int>(step.plan.step));
     output.steps.push_back(record);
     if (view) view->publish(actor, step.plan, record);
@@ -189,12 +190,12 @@ int run(const app::RunOptions& options) {
                   (record.informed ? " theta " + std::to_string(record.theta) : std::string(" uninformed")));
   }
   if (actor.done()) {
-    app::crashPoint("done");
+    runtime::crashPoint("done");
     loop.finish();  // the Sensor may stop early
   }
 
   const bool interrupted = app::stopRequested() && !actor.done();
-  output.summary = summarise(output.steps, toString(options.framework), options.seed, actor.reachedGoal(), actor.accumulatedCost());
+  output.summary = summarise(output.steps, options.framework, options.seed, actor.reachedGoal(), actor.accumulatedCost());
   counters.foreignSamples = foreignBefore + (session ? session->foreignSamples() : 0);
   output.summary.rejectedSamples = counters.rejectedSamples + (watch ? watch->malformedHellos() : 0);
   output.summary.duplicateSamples = counters.duplicateSamples;
@@ -207,8 +208,8 @@ int run(const app::RunOptions& options) {
   output.actorTraversed = actor.traversed();
   output.source = {&loaded, options.scenarioFile, options.overrides};
   const RunSummary summary = output.summary;
-  io::writeRunOutput(options.outDir, grid, std::move(output));
-  app::logInfo("journal: " + app::journalCost(journal.writer));
+  view::writeRunOutput(options.outDir, grid, std::move(output));
+  app::logInfo("journal: " + runtime::journalCost(journal.writer));
   printOutcome(summary, interrupted, options.outDir);
   if (interrupted) return 130;
   return summary.reachedGoal ? 0 : 4;

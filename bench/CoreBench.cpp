@@ -130,7 +130,7 @@ CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Code
     if (record.informed) encoderMs.push_back(encoder);  // as the summary: steps with an abstraction
     timed->pendingMs = 0.0;
   }
-  run.result.summary = summarise(run.result.steps, "as", 1, actor.reachedGoal(), actor.accumulatedCost());
+  run.result.summary = summarise(run.result.steps, Framework::AbstractionSelection, 1, actor.reachedGoal(), actor.accumulatedCost());
   run.result.firstPlanMs = actor.firstPlanMs();
   run.decoder = percentiles(decoderMs);
   run.encoder = percentiles(encoderMs);

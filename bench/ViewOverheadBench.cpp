@@ -4,7 +4,7 @@
 // from a thread of this process). Prints wall times, their ratios, and the time spent in
 // LiveView::publish (the only view code on the loop's thread).
 //   usage: mapcomm-bench-view SCENARIO [ROUNDS]
-#include "mapcomm/app/LiveView.hpp"  // first: httplib.h brings <resolv.h>, whose _res macro breaks Eigen
+#include "mapcomm/view/LiveView.hpp"  // first: httplib.h brings <resolv.h>, whose _res macro breaks Eigen
 
 #include <httplib.h>
 
@@ -32,8 +32,8 @@ struct Timing {
 };
 
 Timing runOnce(const io::LoadedScenario& loaded, int mode) {  // 0: no view, 1: idle view, 2: watched view
-  std::unique_ptr<app::LiveView> view;
-  if (mode > 0) view = std::make_unique<app::LiveView>(kPort, loaded, Framework::AbstractionSelection, 1);
+  std::unique_ptr<view::LiveView> view;
+  if (mode > 0) view = std::make_unique<view::LiveView>(kPort, loaded, Framework::AbstractionSelection, 1);
   std::atomic<bool> running{true};
   std::thread watcher;
   if (mode == 2)

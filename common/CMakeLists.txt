@@ -26,15 +26,14 @@ add_library(mapcomm_core
 target_include_directories(mapcomm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 
-# Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
+# Adapters to files: YAML scenarios, map images, the journal, the text result files (OpenCV for
+# the map images, yaml-cpp, nlohmann-json).
 add_library(mapcomm_io
   io/src/Files.cpp
   io/src/Journal.cpp
   io/src/MapImage.cpp
   io/src/MemoryLimit.cpp
   io/src/Results.cpp
-  io/src/RunPicture.cpp
-  io/src/RunReport.cpp
   io/src/ScenarioLoader.cpp
 )
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)

@@ -1,2 +1,2 @@
 add_executable(mapcomm-sensor main.cpp)
-target_link_libraries(mapcomm-sensor PRIVATE mapcomm_app mapcomm_transport)
+target_link_libraries(mapcomm-sensor PRIVATE mapcomm_runtime)

@@ -11,9 +11,10 @@
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
-#include "mapcomm/app/CrashPoint.hpp"
+#include "mapcomm/runtime/CrashPoint.hpp"
 #include "mapcomm/app/Log.hpp"
-#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/runtime/RunJournal.hpp"
+#include "mapcomm/runtime/SensorJournalReplay.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/PlanResponder.hpp"
@@ -32,59 +33,8 @@ namespace {
 
 using transport::ReceiveCode;
 using transport::Wait;
-
-milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
-
-struct SensorCounters {
-  int rejected = 0;
-  int duplicates = 0;
-  int resends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
-};
-
-// What a resumed Sensor rebuilt from its journal.
-struct Replayed {
-  std::optional<app::PairedRecord> paired;
-  bool actorFinished = false;  // the Actor's finished plan had come
-};
-
-// Replays the journal's answered plans through `sensor` (docs/protocol.md, "Restart"): the same
-// plans in the same order give the same mirror, noise stream and abstractions, checked against
-// the CRC of each abstraction sent. Throws std::runtime_error naming the journal on any mismatch.
-Replayed replay(const io::JournalContents& journal, const std::string& path, PlanResponder& responder,
-                const SensorAgent& sensor, std::vector<io::SensorStepRecord>& steps) {
-  Replayed out;
-  for (std::size_t i = 0; i < journal.records.size(); ++i) {
-    const io::JournalRecord& record = journal.records[i];
-    const std::string what = path + ": record " + std::to_string(i + 1);
-    switch (static_cast<app::SensorRecord>(record.type)) {
-      case app::SensorRecord::Paired:
-        out.paired = app::decodePairedRecord(record, what);
-        break;
-      case app::SensorRecord::Answered: {
-        const app::SensorAnsweredRecord answered = app::decodeSensorAnsweredRecord(record, what);
-        if (!out.paired) throw std::runtime_error(what + ": an answered plan before the pairing");
-        const PlanReply reply = responder.handle(answered.plan);
-        if (reply.kind != PlanReply::Kind::Answer)
-          throw std::runtime_error(what + ": the journaled plan for step " + std::to_string(answered.plan.step) +
-                                   " does not replay as a new plan" + (reply.reason.empty() ? "" : ": " + reply.reason));
-        const AbstractionPacket& packet = reply.packet;
-        if (app::payloadCrc(packet.payload) != answered.payloadCrc)
-          throw std::runtime_error(what + ": replaying step " + std::to_string(packet.step) +
-                                   " gave another abstraction than the one sent (another build or scenario files?)");
-        const std::size_t serialized = transport::serializedSize(transport::toWire(out.paired->sessionId, packet));
-        steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
-                                   serialized, answered.encoderMs, sensor.lastCosts()});
-        break;
-      }
-      case app::SensorRecord::Finished:
-        out.actorFinished = true;
-        break;
-      default:
-        throw std::runtime_error(what + ": unknown record type " + std::to_string(record.type));
-    }
-  }
-  return out;
-}
+using runtime::SensorCounters;
+using app::toMilliseconds;
 
 int run(const app::RunOptions& options) {
   if (options.framework == Framework::Uninformed)
@@ -99,15 +49,15 @@ int run(const app::RunOptions& options) {
   transport::HelloInfo mine =
       transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
   // The journal first, before any hello: a restart then always reuses the nonce the Actor saw.
-  app::OpenedJournal journal = app::openRunJournal(
+  runtime::OpenedJournal journal = runtime::openRunJournal(
       options, io::JournalHeader{"sensor", loaded.hash, options.seed, mine.framework, options.session, mine.nonce});
   mine.nonce = journal.header.nonce;
   SensorCounters counters;
   std::vector<io::SensorStepRecord> steps;
   PlanResponder responder(sensor);
-  Replayed resumed;
+  runtime::SensorReplayed resumed;
   if (journal.resumed) {
-    resumed = replay(*journal.resumed, journal.writer.path(), responder, sensor, steps);
+    resumed = runtime::replaySensorJournal(*journal.resumed, journal.writer.path(), responder, sensor, steps);
     mine.step = sensor.nextExchange();
     app::logInfo("replayed " + std::to_string(steps.size()) + " answered plans; next step " + std::to_string(mine.step));
   }
@@ -144,10 +94,10 @@ int run(const app::RunOptions& options) {
                     (resumed.paired ? " (the one this run was paired with)" : ""));
       return 3;
   }
-  app::crashPoint("handshake");
+  runtime::crashPoint("handshake");
   if (!resumed.paired)
-    journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Paired),
-                          app::encodeRecord(app::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
+    journal.writer.append(static_cast<std::uint8_t>(runtime::SensorRecord::Paired),
+                          runtime::encodeRecord(runtime::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
   app::logInfo("Actor found (session " + std::to_string(hello.session) + "); flying " + std::to_string(sensor.horizon()) +
                " steps" + (journal.resumed ? ", resuming at step " + std::to_string(mine.step) : std::string()));
   if (options.waitForReaders > 1 && !session.waitForReaders(options.waitForReaders, Wait::atMost(handshakeTimeout, app::stopRequested)))
@@ -208,7 +158,7 @@ int run(const app::RunOptions& options) {
         continue;
       case PlanReply::Kind::Bye:
         lastPlan = steady_clock::now();
-        if (reply.firstBye) journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Finished), {});
+        if (reply.firstBye) journal.writer.append(static_cast<std::uint8_t>(runtime::SensorRecord::Finished), {});
         session.sendAbstraction(reply.packet);  // bye; again for every resent finished plan
         continue;
       case PlanReply::Kind::Resend:  // our abstraction was lost: send it again as it was
@@ -226,19 +176,19 @@ int run(const app::RunOptions& options) {
       app::logInfo("the Actor is at step " + std::to_string(packet.step) + " (expected " + std::to_string(reply.expected) +
                    "): it went on without the Sensor; answering from there");
     // Durable before it is sent: a restarted Sensor must know every abstraction the Actor may hold.
-    journal.writer.append(static_cast<std::uint8_t>(app::SensorRecord::Answered),
-                          app::encodeRecord(app::SensorAnsweredRecord{frame, sensor.lastEncoderMs(), app::payloadCrc(packet.payload)}));
-    app::crashPoint("step", packet.step);
+    journal.writer.append(static_cast<std::uint8_t>(runtime::SensorRecord::Answered),
+                          runtime::encodeRecord(runtime::SensorAnsweredRecord{frame, sensor.lastEncoderMs(), runtime::payloadCrc(packet.payload)}));
+    runtime::crashPoint("step", packet.step);
     backstop = 2 * resend;
     sendAbstraction(packet);
-    app::crashPoint("sent", packet.step);
+    runtime::crashPoint("sent", packet.step);
     steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
                                session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     app::logDebug("answered step " + std::to_string(packet.step) + " theta " + std::to_string(sensor.lastTheta()));
   }
   counters.rejected += watch.malformedHellos();
   writeOutput(lostActor, session.foreignSamples());
-  app::logInfo("journal: " + app::journalCost(journal.writer));
+  app::logInfo("journal: " + runtime::journalCost(journal.writer));
   if (app::stopRequested()) {
     std::cout << "mapcomm-sensor: interrupted after " << steps.size() << " abstractions" << std::endl;
     return 130;

@@ -11,7 +11,7 @@
 namespace mapcomm::app {
 
 DecoderFactory decoderFactoryFor(const Scenario& scenario) {
-  if (scenario.decoder != "qp") return kalmanDecoderFactory(kalmanFactorisation(scenario.decoder));
+  if (scenario.decoder != DecoderKind::Qp) return kalmanDecoderFactory(kalmanFactorisation(scenario.decoder));
 #ifdef MAPCOMM_HAVE_QP
   return qpDecoderFactory();
 #else

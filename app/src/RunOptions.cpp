@@ -75,4 +75,8 @@ RunOptions parseRunOptions(int argc, char** argv, const std::string& program) {
   return options;
 }
 
+std::chrono::milliseconds toMilliseconds(double seconds) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(seconds));
+}
+
 }  // namespace mapcomm::app

@@ -1,6 +1,6 @@
 // The live view's server: bad ports are refused naming --view, the counters follow publish(),
 // the page carries the counter the browser test reads, and a view that ends at once stops.
-#include "mapcomm/app/LiveView.hpp"  // first: httplib.h brings <resolv.h>, whose _res macro breaks Eigen
+#include "mapcomm/view/LiveView.hpp"  // first: httplib.h brings <resolv.h>, whose _res macro breaks Eigen
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -15,7 +15,7 @@
 
 #include "TinyScenario.hpp"
 
-namespace mapcomm::app {
+namespace mapcomm::view {
 namespace {
 
 class LiveViewTest : public ::testing::Test {
@@ -113,4 +113,4 @@ TEST_F(LiveViewTest, AViewThatEndsAtOnceStops) {
 }
 
 }  // namespace
-}  // namespace mapcomm::app
+}  // namespace mapcomm::view

@@ -84,7 +84,7 @@ std::string fixed(double value, int digits) {
 
 std::optional<Row> runTimed(const io::LoadedScenario& loaded, std::uint64_t seed, double timeoutSeconds) {
   const int horizon = loaded.scenario.sensor.horizon;
-  const std::string& decoder = loaded.scenario.decoder;
+  const std::string decoder = toString(loaded.scenario.decoder);
   Progress progress;
   progress.label = "[T^S=" + std::to_string(horizon) + " " + decoder + "]";
   int fds[2];

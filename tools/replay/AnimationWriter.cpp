@@ -24,7 +24,7 @@ std::string lowerExtension(const std::string& path) {
   return extension;
 }
 
-void checkSize(const io::RgbImage& frame, int width, int height, const std::string& path) {
+void checkSize(const view::RgbImage& frame, int width, int height, const std::string& path) {
   if (frame.width != width || frame.height != height)
     throw std::logic_error(path + ": frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                            ", the first was " + std::to_string(width) + "x" + std::to_string(height));
@@ -48,7 +48,7 @@ class GifWriter : public AnimationWriter {
     }
   }
 
-  void addFrame(const io::RgbImage& frame) override {
+  void addFrame(const view::RgbImage& frame) override {
     if (frames_ == 0) start(frame.width, frame.height);
     checkSize(frame, width_, height_, path_);
     const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
@@ -143,7 +143,7 @@ class Mp4Writer : public AnimationWriter {
     if (pipe_ >= 0) ::close(pipe_);
     if (pid_ > 0) ::waitpid(pid_, nullptr, 0);
   }
-  void addFrame(const io::RgbImage& frame) override {
+  void addFrame(const view::RgbImage& frame) override {
     if (pid_ < 0) start(frame.width, frame.height);
     checkSize(frame, width_, height_, path_);
     const char* data = reinterpret_cast<const char*>(frame.pixels.data());

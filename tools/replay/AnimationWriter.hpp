@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/view/RunPicture.hpp"
 
 namespace mapcomm::tools {
 
@@ -12,7 +12,7 @@ class AnimationWriter {
  public:
   virtual ~AnimationWriter() = default;
   /// Every frame must have the first frame's size.
-  virtual void addFrame(const io::RgbImage& frame) = 0;
+  virtual void addFrame(const view::RgbImage& frame) = 0;
   /// Completes the file; throws std::runtime_error naming it on failure.
   virtual void finish() = 0;
 };

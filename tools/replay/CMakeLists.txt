@@ -2,4 +2,4 @@
 # through the ffmpeg program.
 find_package(GIF REQUIRED)
 add_executable(mapcomm-replay main.cpp RunFolder.cpp AnimationWriter.cpp)
-target_link_libraries(mapcomm-replay PRIVATE mapcomm_app GIF::GIF nlohmann_json::nlohmann_json)
+target_link_libraries(mapcomm-replay PRIVATE mapcomm_app mapcomm_view GIF::GIF nlohmann_json::nlohmann_json)

@@ -16,7 +16,7 @@
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Files.hpp"
-#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/view/RunPicture.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 using namespace mapcomm;
@@ -41,14 +41,14 @@ int replay(const ReplaySettings& settings) {
                              " (its map, templates or keys differ), so a re-simulation would not show that run");
   const Framework framework = parseFramework(run.framework);
   const int total = static_cast<int>(run.steps.size());
-  const io::RunScene scene = io::sceneOf(loaded, total, io::runTitle(loaded.scenario.name, run.framework, run.seed));
-  const io::PictureOptions options{512, true, true, true};
+  const view::RunScene scene = view::sceneOf(loaded, total, view::runTitle(loaded.scenario.name, run.framework, run.seed));
+  const view::PictureOptions options{512, true, true, true};
   std::unique_ptr<tools::AnimationWriter> writer = tools::makeAnimationWriter(settings.out, settings.framesPerSecond);
 
-  io::RunMoment moment;
+  view::RunMoment moment;
   moment.actor = loaded.scenario.actor.start;
   int frames = 0, reported = 0;
-  io::RgbImage last;
+  view::RgbImage last;
   auto observe = [&](ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
     if (record.step >= total) return;  // an interrupted run: the re-simulation goes on, the replay stops
     const tools::RecordedStep& recorded = run.steps[static_cast<std::size_t>(record.step)];
@@ -58,11 +58,11 @@ int replay(const ReplaySettings& settings) {
                                ", the re-simulation at " + toString(record.actorPosition) + " with " + std::to_string(record.theta) +
                                ": the re-simulation does not reproduce this run (made by another version of mapcomm, "
                                "or its Sensor fell silent or had samples rejected)");
-    io::advanceMoment(moment, record, actor.position(), io::planFrom(plan, actor.position()), actor.accumulatedCost());
+    view::advanceMoment(moment, record, actor.position(), view::planFrom(plan, actor.position()), actor.accumulatedCost());
     const bool lastStep = record.step == total - 1;
     if (record.step % settings.stepsPerFrame == 0 || lastStep) {
       moment.estimate = actor.decoder().projectedMean();
-      last = io::drawRunPicture(scene, moment, options);
+      last = view::drawRunPicture(scene, moment, options);
       writer->addFrame(last);
       ++frames;
     }

@@ -27,7 +27,7 @@
 #include "Launch.hpp"
 #include "ResultsMerge.hpp"
 #include "mapcomm/app/CommandLine.hpp"
-#include "mapcomm/app/LiveView.hpp"
+#include "mapcomm/view/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive, got " + mapcomm::formatNumber(timeoutSeconds));
     mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
     if (viewStepMs != 0 && !cli.count("--view")) throw std::invalid_argument("--view-step-ms needs --view PORT");
-    if (cli.count("--view")) mapcomm::app::checkViewPortAvailable(viewPort);  // before anything starts
+    if (cli.count("--view")) mapcomm::view::checkViewPortAvailable(viewPort);  // before anything starts
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(claimFreeDomain());
     std::vector<std::string> common{"--scenario", scenario, "--framework", framework, "--seed", seed,
                                     "--out", outDir, "--log-level", logLevel};

@@ -15,6 +15,7 @@
 #include "mapcomm/app/StopSignal.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Results.hpp"
+#include "mapcomm/view/RunFiles.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 using namespace mapcomm;
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
     for (StepRecord& step : result.steps)
       if (step.informed) step.cdrBytes = abstractionCdrBytes(step.packedBytes);  // what the same sample costs over DDS
     io::RunOutput output;
-    output.summary = summarise(result.steps, toString(f), seedValue, result.summary.reachedGoal,
+    output.summary = summarise(result.steps, f, seedValue, result.summary.reachedGoal,
                                result.summary.accumulatedCost);
     output.scenarioName = loaded.scenario.name;
     output.steps = result.steps;
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     output.sensorPositions = result.sensorPositions;
     output.source = {&loaded, scenarioFile, overrides};
     const RunSummary summary = output.summary;
-    io::writeRunOutput(outDir, loaded.map.shape(), std::move(output));
+    view::writeRunOutput(outDir, loaded.map.shape(), std::move(output));
     std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": " << summary.steps << " steps, "
               << (summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
               << summary.accumulatedCost << ", bits " << summary.bitsTotal << "; results in " << outDir

@@ -27,7 +27,7 @@ InProcessResult runInProcess(const Scenario& scenario, const GridMap& truth, con
     result.steps.push_back(step.record);
     if (observer) observer(actor, step.plan, step.record);
   }
-  result.summary = summarise(result.steps, toString(framework), seed, actor.reachedGoal(), actor.accumulatedCost());
+  result.summary = summarise(result.steps, framework, seed, actor.reachedGoal(), actor.accumulatedCost());
   result.finalEstimate = actor.decoder().projectedMean();
   result.actorTraversed = actor.traversed();
   return result;

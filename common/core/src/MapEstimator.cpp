@@ -10,8 +10,8 @@ namespace {
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 }  // namespace
 
-MapEstimator::Factorisation kalmanFactorisation(const std::string& decoder) {
-  return decoder == "kalman-sparse" ? MapEstimator::Factorisation::Sparse : MapEstimator::Factorisation::Envelope;
+MapEstimator::Factorisation kalmanFactorisation(DecoderKind decoder) {
+  return decoder == DecoderKind::KalmanSparse ? MapEstimator::Factorisation::Sparse : MapEstimator::Factorisation::Envelope;
 }
 
 DecoderFactory kalmanDecoderFactory(MapEstimator::Factorisation factorisation) {

@@ -30,7 +30,7 @@ std::vector<StepRange> stepRanges(const std::vector<int>& steps) {
   return ranges;
 }
 
-RunSummary summarise(const std::vector<StepRecord>& steps, const std::string& framework, std::uint64_t seed,
+RunSummary summarise(const std::vector<StepRecord>& steps, Framework framework, std::uint64_t seed,
                      bool reachedGoal, double accumulatedCost) {
   RunSummary summary;
   summary.framework = framework;

@@ -49,6 +49,22 @@ Framework parseFramework(const std::string& text) {
   throw std::invalid_argument("--framework must be one of u, as, fi, asw, got '" + text + "'");
 }
 
+DecoderKind parseDecoderKind(const std::string& text) {
+  if (text == "kalman") return DecoderKind::Kalman;
+  if (text == "kalman-sparse") return DecoderKind::KalmanSparse;
+  if (text == "qp") return DecoderKind::Qp;
+  throw std::invalid_argument("must be 'kalman', 'kalman-sparse' or 'qp', got '" + text + "'");
+}
+
+std::string toString(DecoderKind decoder) {
+  switch (decoder) {
+    case DecoderKind::Kalman: return "kalman";
+    case DecoderKind::KalmanSparse: return "kalman-sparse";
+    case DecoderKind::Qp: return "qp";
+  }
+  return "kalman";
+}
+
 std::string toString(Framework framework) {
   switch (framework) {
     case Framework::Uninformed: return "u";
@@ -123,8 +139,6 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   codebook.checkIndexBits(s.bits.index, s.sourceFile + " (bits.index, codebook " + s.templatesFile + ")");
   if (codebook.fullResolutionIndex() < 0)
     reject(s, "templates", "codebook " + s.templatesFile + " needs a full-resolution template (all '#') for FI");
-  if (s.decoder != "kalman" && s.decoder != "kalman-sparse" && s.decoder != "qp")
-    reject(s, "decoder", "must be 'kalman', 'kalman-sparse' or 'qp', got '" + s.decoder + "'");
   if (map.at(s.actor.start) > s.planner.epsilon)
     reject(s, "actor.start", toString(s.actor.start) + " is impassable (x = " + formatNumber(map.at(s.actor.start)) +
                                  " > planner.epsilon)");

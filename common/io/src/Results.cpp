@@ -1,8 +1,5 @@
 #include "mapcomm/io/Results.hpp"
 
-#include "mapcomm/io/RunPicture.hpp"
-#include "mapcomm/io/RunReport.hpp"
-
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -20,6 +17,8 @@ nlohmann::json gapsJson(const std::vector<StepRange>& gaps) {
   for (const StepRange& g : gaps) list.push_back({g.first, g.last});
   return list;
 }
+
+}  // namespace
 
 std::string stepsCsv(const std::vector<StepRecord>& steps) {
   std::ostringstream out;
@@ -44,42 +43,13 @@ void writeEstimateCsv(std::ostream& out, const GridShape& grid, const std::vecto
   }
 }
 
-}  // namespace
-
-RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output, std::vector<double> estimate) {
-  const std::string title = runTitle(output.scenarioName, output.summary.framework, output.summary.seed);
-  const int steps = static_cast<int>(output.steps.size());
-  RunScene scene;
-  if (output.source.loaded) {
-    scene = sceneOf(*output.source.loaded, steps, title);
-  } else {
-    scene.grid = grid;
-    scene.totalSteps = steps;
-    scene.title = title;
-    if (!output.steps.empty()) scene.actorStart = output.steps.front().actorPosition;
-  }
-  RunMoment moment;
-  moment.step = steps;
-  moment.estimate = std::move(estimate);
-  moment.actorPath.push_back(scene.actorStart);
-  for (int cell : output.actorTraversed) moment.actorPath.push_back(grid.cellAt(cell));
-  moment.actor = moment.actorPath.back();
-  moment.goal = output.steps.empty() ? moment.actor : output.steps.back().goal;
-  moment.sensorPath = output.sensorPositions;
-  moment.bits = output.summary.bitsTotal;
-  moment.messages = output.summary.messages;
-  moment.cost = output.summary.accumulatedCost;
-  moment.reachedGoal = output.summary.reachedGoal;
-  return drawRunPicture(scene, moment);
-}
-
 std::string runSourceJson(const RunOutput& output) {
   const std::filesystem::path scenario(output.source.scenarioFile);
   nlohmann::json j = {
       {"format", kRunSourceFormat},
       {"scenario_file", scenario.empty() ? std::string() : std::filesystem::absolute(scenario).lexically_normal().string()},
       {"overrides", output.source.overrides},
-      {"framework", output.summary.framework},
+      {"framework", toString(output.summary.framework)},
       {"seed", output.summary.seed},
       {"steps", output.steps.size()},
   };
@@ -98,7 +68,7 @@ std::string summaryJson(const RunOutput& output) {
   const RunSummary& s = output.summary;
   nlohmann::json j = {
       {"scenario", output.scenarioName},
-      {"framework", s.framework},
+      {"framework", toString(s.framework)},
       {"seed", s.seed},
       {"sensor_seed", output.sensorSeed ? nlohmann::json(*output.sensorSeed) : nlohmann::json(nullptr)},
       {"steps", s.steps},
@@ -147,22 +117,6 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
       {"encoder_ms", percentilesJson(percentiles(encoder))},
   };
   writeFileAtomically((dir / "sensor_summary.json").string(), j.dump(2) + "\n");
-}
-
-void writeRunOutput(const std::string& folder, const GridShape& grid, RunOutput&& output) {
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) throw std::runtime_error(folder + ": cannot create output folder: " + error.message());
-  const std::filesystem::path dir(folder);
-  writeFileAtomically((dir / "steps.csv").string(), stepsCsv(output.steps));
-  writeFileAtomically((dir / "estimate.csv").string(),
-                      [&](std::ostream& out) { writeEstimateCsv(out, grid, output.finalEstimate); });
-  // The estimate moves into the picture: on large maps a copy would be the run's memory peak.
-  const std::vector<std::uint8_t> finalPng = encodePng(finalRunPicture(grid, output, std::move(output.finalEstimate)));
-  writeFileAtomically((dir / "final_map.png").string(), std::string(finalPng.begin(), finalPng.end()));
-  writeFileAtomically((dir / "report.html").string(), runReportHtml(output, finalPng));
-  if (output.source.loaded) writeFileAtomically((dir / kRunSourceFile).string(), runSourceJson(output));
-  writeFileAtomically((dir / "summary.json").string(), summaryJson(output));  // last: its presence marks a complete run
 }
 
 }  // namespace mapcomm::io

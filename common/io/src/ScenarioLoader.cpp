@@ -163,7 +163,7 @@ std::string canonical(const Scenario& s) {
       << "planner " << s.planner.epsilon << " " << s.planner.a << " prior " << s.priorMean
       << (s.planner.ties == PlannerTies::CostToGo ? " ties cost-to-go" : "") << "\n"
       << "encoder " << s.encoder.sigma << " " << s.encoder.lambdaPerCell << " bits " << s.bits.value << " " << s.bits.index
-      << " decoder " << s.decoder << " asw " << s.encoder.maxInterval << " " << s.encoder.messageBits << "\n";
+      << " decoder " << toString(s.decoder) << " asw " << s.encoder.maxInterval << " " << s.encoder.messageBits << "\n";
   return out.str();
 }
 
@@ -195,7 +195,12 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   const std::string templates = get<std::string>(root, "templates", "", path, "a file path");
   if (templates.empty()) throw std::invalid_argument(path + ": missing key 'templates'");
   s.templatesFile = resolve(templates);
-  s.decoder = get<std::string>(root, "decoder", s.decoder, path, "'kalman', 'kalman-sparse' or 'qp'");
+  const std::string decoder = get<std::string>(root, "decoder", toString(s.decoder), path, "'kalman', 'kalman-sparse' or 'qp'");
+  try {
+    s.decoder = parseDecoderKind(decoder);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": decoder " + e.what());
+  }
 
   auto [ar, ac] = getPair(root, "actor.start", {0, 0}, path, true);
   s.actor.start = Cell{ar, ac};

@@ -1,5 +1,6 @@
 #pragma once
 // The command line shared by mapcomm-actor and mapcomm-sensor.
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,5 +42,9 @@ void checkPeerTimeout(double seconds);
 /// Parses argv. Prints --help and exits 0 when asked; throws std::invalid_argument with a
 /// message naming the flag on bad input. `program` is "mapcomm-actor" or "mapcomm-sensor".
 RunOptions parseRunOptions(int argc, char** argv, const std::string& program);
+
+/// `seconds` (a scenario's or a command line's duration) as whole milliseconds, truncated toward
+/// zero (0.0505 s -> 50 ms).
+std::chrono::milliseconds toMilliseconds(double seconds);
 
 }  // namespace mapcomm::app

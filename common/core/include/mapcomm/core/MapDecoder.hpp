@@ -8,11 +8,21 @@
 // proportional to the map's size except projectedMean(), which is for output files.
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "mapcomm/core/GridMap.hpp"
 
 namespace mapcomm {
+
+/// The Actor's decoder (scenario key `decoder`): Kalman ("kalman": MapEstimator, M's envelope
+/// LDL^T updated incrementally), KalmanSparse ("kalman-sparse": the same decoder, M refactorised
+/// with a fill-reducing ordering at every change; rounding differs) or Qp ("qp": the
+/// predecessor's decoder, noise-free only). The Sensor's mirror is always a Kalman one.
+enum class DecoderKind { Kalman, KalmanSparse, Qp };
+/// "kalman", "kalman-sparse", "qp" (exactly); std::invalid_argument naming the allowed names.
+DecoderKind parseDecoderKind(const std::string& text);
+std::string toString(DecoderKind decoder);  // the scenario key's value
 
 class MapDecoder {
  public:

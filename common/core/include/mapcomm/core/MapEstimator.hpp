@@ -148,8 +148,8 @@ class MapEstimator : public MapDecoder {
   bool meanDirty_ = false;
 };
 
-/// The factorisation the scenario key `decoder` names: "kalman-sparse" Sparse, else Envelope.
-MapEstimator::Factorisation kalmanFactorisation(const std::string& decoder);
+/// The factorisation the scenario key `decoder` names: KalmanSparse Sparse, else Envelope.
+MapEstimator::Factorisation kalmanFactorisation(DecoderKind decoder);
 
 /// The exact Kalman decoder (MapEstimator) with the given factorisation of M.
 DecoderFactory kalmanDecoderFactory(MapEstimator::Factorisation factorisation = MapEstimator::Factorisation::Envelope);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mapcomm/core/Scenario.hpp"
 #include "mapcomm/core/StepRecord.hpp"
 
 namespace mapcomm {
@@ -25,7 +26,7 @@ struct StepRange {
 std::vector<StepRange> stepRanges(const std::vector<int>& steps);
 
 struct RunSummary {
-  std::string framework;
+  Framework framework = Framework::AbstractionSelection;
   std::uint64_t seed = 0;
   int steps = 0;
   bool reachedGoal = false;
@@ -46,7 +47,7 @@ struct RunSummary {
 };
 
 /// Fills the step-derived fields (steps, cost, bits, messages, timing percentiles).
-RunSummary summarise(const std::vector<StepRecord>& steps, const std::string& framework, std::uint64_t seed,
+RunSummary summarise(const std::vector<StepRecord>& steps, Framework framework, std::uint64_t seed,
                      bool reachedGoal, double accumulatedCost);
 
 }  // namespace mapcomm

@@ -7,6 +7,7 @@
 
 #include "mapcomm/core/Codebook.hpp"
 #include "mapcomm/core/GridMap.hpp"
+#include "mapcomm/core/MapDecoder.hpp"
 #include "mapcomm/core/PathPlanner.hpp"
 
 namespace mapcomm {
@@ -83,10 +84,7 @@ struct Scenario {
   double priorMean = 0.2;    // x_hat_0, prior variance 1
   EncoderParams encoder;
   BitParams bits;
-  // "kalman" (MapEstimator, M's envelope LDL^T updated incrementally), "kalman-sparse" (the same
-  // decoder, M refactorised with a fill-reducing ordering at every change; rounding differs)
-  // or "qp" (the predecessor's decoder, noise-free only).
-  std::string decoder = "kalman";
+  DecoderKind decoder = DecoderKind::Kalman;
 
   int maxSteps(const GridShape& grid) const {
     return actor.maxSteps > 0 ? actor.maxSteps : 4 * (grid.rows + grid.cols);

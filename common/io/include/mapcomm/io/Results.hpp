@@ -9,7 +9,6 @@
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 #include "mapcomm/io/Files.hpp"
-#include "mapcomm/io/RunPicture.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 namespace mapcomm::io {
@@ -34,11 +33,11 @@ struct RunOutput {
   RunSource source;
 };
 
-/// Creates `folder` if needed and writes summary.json, steps.csv, estimate.csv, final_map.png,
-/// report.html and (when output.source.loaded is set) run.json. Consumes `output` (its final
-/// estimate moves into the picture). Throws std::runtime_error naming the file that could not be
-/// written.
-void writeRunOutput(const std::string& folder, const GridShape& grid, RunOutput&& output);
+/// steps.csv's text.
+std::string stepsCsv(const std::vector<StepRecord>& steps);
+/// estimate.csv: `values` (row-major over `grid`) as rows x cols numbers.
+void writeEstimateCsv(std::ostream& out, const GridShape& grid, const std::vector<double>& values);
+
 
 /// One abstraction the Sensor sent (a row of sensor_steps.csv).
 struct SensorStepRecord {
@@ -74,7 +73,5 @@ inline constexpr const char* kRunSourceFile = "run.json";
 inline constexpr const char* kRunSourceFormat = "mapcomm-run/1";
 std::string runSourceJson(const RunOutput& output);
 
-/// final_map.png: `estimate` (the run's final one) with every layer of io::drawRunPicture.
-RgbImage finalRunPicture(const GridShape& grid, const RunOutput& output, std::vector<double> estimate);
 
 }  // namespace mapcomm::io

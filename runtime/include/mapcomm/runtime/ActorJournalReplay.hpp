@@ -1,6 +1,6 @@
 #pragma once
 // Resuming mapcomm-actor from its journal (--resume; docs/protocol.md, "Restart"): the journal's
-// records (app::ActorRecord) replayed through a fresh ActorAgent, which then stands where the
+// records (runtime::ActorRecord) replayed through a fresh ActorAgent, which then stands where the
 // killed Actor stood, with the results of the steps it had finished and its counters.
 #include <cstdint>
 #include <optional>
@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "mapcomm/core/ActorLoop.hpp"
-#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/runtime/RunJournal.hpp"
 #include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/io/Journal.hpp"
 #include "mapcomm/io/Results.hpp"
 
-namespace mapcomm::actor {
+namespace mapcomm::runtime {
 
 // What a resumed Actor rebuilt from its journal.
-struct Replayed {
-  std::optional<app::PairedRecord> paired;
+struct ActorReplayed {
+  std::optional<PairedRecord> paired;
   bool unpaired = false;  // the first handshake found no Sensor
   LinkStatus state = LinkStatus::Paired;
   std::optional<std::uint32_t> lastApplied;  // the step of the last abstraction applied, if any
@@ -32,7 +32,7 @@ struct Replayed {
 // step to output.steps (and, if informed, its Sensor position to output.sensorPositions) and each
 // step without a Sensor to `gapSteps`; `counters` become the last step record's (cumulative over
 // the run). `path` names the journal in errors ("PATH: record N: ...").
-Replayed replay(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
-                std::vector<int>& gapSteps, app::ActorCounters& counters);
+ActorReplayed replayActorJournal(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
+                std::vector<int>& gapSteps, ActorCounters& counters);
 
-}  // namespace mapcomm::actor
+}  // namespace mapcomm::runtime

@@ -1,4 +1,4 @@
-#include "SensorLink.hpp"
+#include "mapcomm/runtime/DdsSensorChannel.hpp"
 
 #include <algorithm>
 
@@ -7,19 +7,19 @@
 
 using namespace std::chrono;
 
-namespace mapcomm::actor {
+namespace mapcomm::runtime {
+
+using app::toMilliseconds;
 
 using transport::ReceiveCode;
 using transport::Wait;
 
-milliseconds toMilliseconds(double seconds) { return duration_cast<milliseconds>(duration<double>(seconds)); }
-
-SensorLink::SensorLink(transport::DdsSession& session, const ChannelParams& channel, milliseconds peerTimeout,
-                       app::ActorCounters& counters, transport::PartnerWatch& watch)
+DdsSensorChannel::DdsSensorChannel(transport::DdsSession& session, const ChannelParams& channel, milliseconds peerTimeout,
+                       runtime::ActorCounters& counters, transport::PartnerWatch& watch)
     : session_(session), resend_(toMilliseconds(channel.resendSeconds)), silent_(toMilliseconds(channel.timeoutSeconds)),
       peerTimeout_(peerTimeout), counters_(counters), watch_(watch) {}
 
-SensorLink::Waited SensorLink::waitFor(const PlanFrame& frame, const Apply& apply, bool untilGone) {
+DdsSensorChannel::Waited DdsSensorChannel::waitFor(const PlanFrame& frame, const Apply& apply, bool untilGone) {
   const auto start = steady_clock::now();
   auto deadline = start + peerTimeout_;
   const auto silentAt = start + silent_;
@@ -66,7 +66,7 @@ SensorLink::Waited SensorLink::waitFor(const PlanFrame& frame, const Apply& appl
   return Waited::Silent;
 }
 
-ExchangeResult SensorLink::exchange(const PlanFrame& frame, const Apply& apply) {
+ExchangeResult DdsSensorChannel::exchange(const PlanFrame& frame, const Apply& apply) {
   switch (waitFor(frame, apply, false)) {
     case Waited::Applied:
       return ExchangeResult{ExchangeOutcome::Applied, session_.lastReceivedAbstractionBytes(), 0.0};
@@ -80,7 +80,7 @@ ExchangeResult SensorLink::exchange(const PlanFrame& frame, const Apply& apply) 
   return ExchangeResult{ExchangeOutcome::Silent, 0, 0.0};
 }
 
-bool SensorLink::probe(const PlanFrame& frame) {
+bool DdsSensorChannel::probe(const PlanFrame& frame) {
   bool back = watch_.poll(Wait::atMost(resend_ * 4, app::stopRequested));
   const Wait now{steady_clock::now(), {}};
   AbstractionPacket packet;
@@ -99,7 +99,7 @@ bool SensorLink::probe(const PlanFrame& frame) {
   return back;
 }
 
-void SensorLink::farewell(const PlanFrame& frame, bool waitForBye) {
+void DdsSensorChannel::farewell(const PlanFrame& frame, bool waitForBye) {
   if (!waitForBye) {
     session_.sendPlan(frame);  // once: a stalled Sensor may still read it
     return;
@@ -115,9 +115,9 @@ void SensorLink::farewell(const PlanFrame& frame, bool waitForBye) {
   counters_.sensorTimeouts = timeouts;  // a lost bye changes nothing in the run
 }
 
-void SensorLink::reject(std::uint32_t step, const std::string& what) {
+void DdsSensorChannel::reject(std::uint32_t step, const std::string& what) {
   ++counters_.rejectedSamples;
   app::logWarn("step " + std::to_string(step) + ": rejected " + what);
 }
 
-}  // namespace mapcomm::actor
+}  // namespace mapcomm::runtime

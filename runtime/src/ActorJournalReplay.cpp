@@ -1,24 +1,24 @@
-#include "JournalReplay.hpp"
+#include "mapcomm/runtime/ActorJournalReplay.hpp"
 
 #include <stdexcept>
 
-namespace mapcomm::actor {
+namespace mapcomm::runtime {
 
-Replayed replay(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
-                std::vector<int>& gapSteps, app::ActorCounters& counters) {
-  Replayed out;
+ActorReplayed replayActorJournal(const io::JournalContents& journal, const std::string& path, ActorAgent& actor, io::RunOutput& output,
+                std::vector<int>& gapSteps, ActorCounters& counters) {
+  ActorReplayed out;
   for (std::size_t i = 0; i < journal.records.size(); ++i) {
     const io::JournalRecord& record = journal.records[i];
     const std::string what = path + ": record " + std::to_string(i + 1);
-    switch (static_cast<app::ActorRecord>(record.type)) {
-      case app::ActorRecord::Paired:
-        out.paired = app::decodePairedRecord(record, what);
+    switch (static_cast<runtime::ActorRecord>(record.type)) {
+      case runtime::ActorRecord::Paired:
+        out.paired = runtime::decodePairedRecord(record, what);
         break;
-      case app::ActorRecord::Unpaired:
+      case runtime::ActorRecord::Unpaired:
         out.unpaired = true;
         break;
-      case app::ActorRecord::Step: {
-        const app::ActorStepRecord step = app::decodeActorStepRecord(record, what);
+      case runtime::ActorRecord::Step: {
+        const runtime::ActorStepRecord step = runtime::decodeActorStepRecord(record, what);
         if (actor.done() || step.step != static_cast<std::uint32_t>(actor.step()))
           throw std::runtime_error(what + ": step " + std::to_string(step.step) + " out of order (the Actor is at step " +
                                    std::to_string(actor.step()) + ")");
@@ -39,7 +39,7 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Act
           out.state = step.withoutSensor ? LinkStatus::Lost : step.applied ? LinkStatus::Paired : out.state;
         break;
       }
-      case app::ActorRecord::Farewell:
+      case runtime::ActorRecord::Farewell:
         out.state = LinkStatus::Done;
         break;
       default:
@@ -50,4 +50,4 @@ Replayed replay(const io::JournalContents& journal, const std::string& path, Act
   return out;
 }
 
-}  // namespace mapcomm::actor
+}  // namespace mapcomm::runtime

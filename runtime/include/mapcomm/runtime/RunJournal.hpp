@@ -13,8 +13,9 @@
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/io/Journal.hpp"
+#include "mapcomm/runtime/Counters.hpp"
 
-namespace mapcomm::app {
+namespace mapcomm::runtime {
 
 enum class ActorRecord : std::uint8_t { Paired = 1, Unpaired = 2, Step = 3, Farewell = 4 };
 enum class SensorRecord : std::uint8_t { Paired = 1, Answered = 2, Finished = 3 };
@@ -24,11 +25,6 @@ struct PairedRecord {
   std::uint32_t partnerNonce = 0;
   std::uint32_t sessionId = 0;
   std::uint32_t partnerSeed = 0;
-};
-
-/// The Actor's counters of summary.json, cumulative over the run (all incarnations).
-struct ActorCounters {
-  int rejectedSamples = 0, duplicateSamples = 0, planResends = 0, sensorTimeouts = 0, foreignSamples = 0;
 };
 
 /// One step of the Actor, written after endStep.
@@ -60,7 +56,7 @@ SensorAnsweredRecord decodeSensorAnsweredRecord(const io::JournalRecord& record,
 std::uint32_t payloadCrc(const std::vector<std::uint8_t>& payload);
 
 /// How durable each record is: --journal-sync asks for io::JournalDurability::PowerLoss.
-io::JournalDurability journalDurability(const RunOptions& options);
+io::JournalDurability journalDurability(const app::RunOptions& options);
 
 /// A journal opened by openRunJournal.
 struct OpenedJournal {
@@ -75,10 +71,10 @@ struct OpenedJournal {
 /// std::invalid_argument ("cannot --resume from FILE: ...", exit 2) for a journal of another
 /// run (role, scenario, seed, framework or session differ) and std::runtime_error for an
 /// unreadable or corrupt one.
-OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header);
+OpenedJournal openRunJournal(const app::RunOptions& options, const io::JournalHeader& header);
 
 /// "N records, append p50 X ms, p99 Y ms, total Z ms" (append: write, and fdatasync with
 /// --journal-sync): the journal's cost, for the log.
 std::string journalCost(const io::JournalWriter& writer);
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::runtime

@@ -1,4 +1,4 @@
-#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/runtime/RunJournal.hpp"
 
 #include <filesystem>
 #include <numeric>
@@ -8,7 +8,7 @@
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/RunSummary.hpp"
 
-namespace mapcomm::app {
+namespace mapcomm::runtime {
 namespace {
 
 constexpr std::uint8_t kResync = 1, kWithoutSensor = 2, kApplied = 4;
@@ -95,11 +95,11 @@ std::uint32_t payloadCrc(const std::vector<std::uint8_t>& payload) {
   return io::crc32Of(payload.data(), payload.size());
 }
 
-io::JournalDurability journalDurability(const RunOptions& options) {
+io::JournalDurability journalDurability(const app::RunOptions& options) {
   return options.journalSync ? io::JournalDurability::PowerLoss : io::JournalDurability::ProcessCrash;
 }
 
-OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header) {
+OpenedJournal openRunJournal(const app::RunOptions& options, const io::JournalHeader& header) {
   std::error_code error;
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir + ": cannot create output folder: " + error.message());
@@ -110,14 +110,14 @@ OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader&
       if (auto why = io::journalMismatch(header, contents->header))
         throw std::invalid_argument("cannot --resume from " + path + ": " + *why);
       if (contents->tornBytes > 0)
-        logWarn(path + ": dropped a torn last record (" + std::to_string(contents->tornBytes) +
+        app::logWarn(path + ": dropped a torn last record (" + std::to_string(contents->tornBytes) +
                 " bytes); resuming from the last whole one");
-      logInfo("resuming from " + path + " (" + std::to_string(contents->records.size()) + " records)");
+      app::logInfo("resuming from " + path + " (" + std::to_string(contents->records.size()) + " records)");
       io::JournalWriter writer = io::JournalWriter::resume(path, *contents, journalDurability(options));
       io::JournalHeader kept = contents->header;
       return OpenedJournal{std::move(writer), kept, std::move(contents)};
     }
-    logWarn("--resume: no journal in " + options.outDir + " (" + path + "): the run had not started; starting afresh");
+    app::logWarn("--resume: no journal in " + options.outDir + " (" + path + "): the run had not started; starting afresh");
   }
   return OpenedJournal{io::JournalWriter::create(path, header, journalDurability(options)), header, std::nullopt};
 }
@@ -131,4 +131,4 @@ std::string journalCost(const io::JournalWriter& writer) {
   return out.str();
 }
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::runtime

@@ -1,9 +1,9 @@
-#include "mapcomm/app/CrashPoint.hpp"
+#include "mapcomm/runtime/CrashPoint.hpp"
 
 #include <csignal>
 #include <cstdlib>
 
-namespace mapcomm::app {
+namespace mapcomm::runtime {
 
 void crashPoint(const char* kind, std::int64_t step) {
   static const char* const crash = std::getenv("MAPCOMM_TEST_CRASH");
@@ -14,4 +14,4 @@ void crashPoint(const char* kind, std::int64_t step) {
   if (stall && point == stall) std::raise(SIGSTOP);  // the test sends SIGCONT
 }
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::runtime

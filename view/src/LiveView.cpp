@@ -1,4 +1,4 @@
-#include "mapcomm/app/LiveView.hpp"
+#include "mapcomm/view/LiveView.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -19,9 +19,9 @@
 #include <thread>
 #include <vector>
 
-#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/view/RunPicture.hpp"
 
-namespace mapcomm::app {
+namespace mapcomm::view {
 namespace {
 
 constexpr const char* kHost = "127.0.0.1";  // never another interface
@@ -46,7 +46,7 @@ void yieldToTheControlLoop() {
 }
 
 // The page: the picture and the counters, refreshed from /status.json twice a second. The legend
-// repeats the colours of io::drawRunPicture.
+// repeats the colours of view::drawRunPicture.
 const char* kPage = R"HTML(<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>mapcomm live view</title>
 <style>
@@ -125,7 +125,7 @@ struct LiveView::Impl {
   int port = 0;
   std::chrono::milliseconds minimumStep{0};
   std::chrono::steady_clock::time_point lastPublished;  // the loop's only
-  io::RunScene scene;
+  view::RunScene scene;
   int maxSteps = 0;
 
   // Written by the loop (publish), read by the server; guarded by `handover`.
@@ -137,7 +137,7 @@ struct LiveView::Impl {
 
   // The server's side; guarded by `drawing`.
   std::mutex drawing;
-  io::RunMoment moment;
+  view::RunMoment moment;
   std::string png;             // the last picture drawn
   bool pictureStale = true;    // the moment has changed since
   std::chrono::steady_clock::time_point lastDrawn{};
@@ -159,7 +159,7 @@ struct LiveView::Impl {
       changed = false;
     }
     const std::vector<Cell> plan = moment.plan;
-    for (const StepUpdate& u : taken) io::advanceMoment(moment, u.record, u.actorNow, plan, u.accumulatedCost);
+    for (const StepUpdate& u : taken) view::advanceMoment(moment, u.record, u.actorNow, plan, u.accumulatedCost);
     pictureStale = true;
   }
 
@@ -195,7 +195,7 @@ struct LiveView::Impl {
     const auto now = std::chrono::steady_clock::now();
     const bool mayDraw = now - lastDrawn >= std::chrono::milliseconds(1000 / kMaxRendersPerSecond);
     if (png.empty() || (pictureStale && mayDraw)) {
-      const std::vector<std::uint8_t> bytes = io::encodePng(io::drawRunPicture(scene, moment, {512, false, false, true}));
+      const std::vector<std::uint8_t> bytes = view::encodePng(view::drawRunPicture(scene, moment, {512, false, false, true}));
       png.assign(bytes.begin(), bytes.end());
       pictureStale = false;
       lastDrawn = now;
@@ -228,7 +228,7 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
   v.minimumStep = std::chrono::milliseconds(std::max(0, minimumStepMs));
   v.lastPublished = std::chrono::steady_clock::now();
   v.maxSteps = loaded.scenario.maxSteps(loaded.map.shape());
-  v.scene = io::sceneOf(loaded, v.maxSteps, io::runTitle(loaded.scenario.name, toString(framework), seed));
+  v.scene = view::sceneOf(loaded, v.maxSteps, view::runTitle(loaded.scenario.name, toString(framework), seed));
   v.moment.actor = loaded.scenario.actor.start;
   v.moment.goal = loaded.scenario.actor.goal;
   // Two worker threads are plenty for one viewer; the default pool is larger.
@@ -269,7 +269,7 @@ int LiveView::port() const { return impl_->port; }
 
 void LiveView::publish(ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
   std::vector<double> estimate = actor.decoder().projectedMean();
-  std::vector<Cell> path = io::planFrom(plan, actor.position());
+  std::vector<Cell> path = view::planFrom(plan, actor.position());
   {
     std::lock_guard<std::mutex> lock(impl_->handover);
     impl_->updates.push_back({record, actor.position(), actor.accumulatedCost()});
@@ -283,4 +283,4 @@ void LiveView::publish(ActorAgent& actor, const PlanPacket& plan, const StepReco
   }
 }
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::view

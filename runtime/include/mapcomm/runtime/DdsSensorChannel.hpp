@@ -2,7 +2,7 @@
 // The Actor's link to its Sensor over DDS, a core SensorChannel (docs/protocol.md): stop-and-wait
 // with resends. One plan goes out, the link waits for the abstraction of the same step and hands
 // it to the caller to apply; resends, duplicates, rejected samples and sensor timeouts are counted
-// in the run's app::ActorCounters. Silence up to --peer-timeout is waited out; a Sensor back from
+// in the run's runtime::ActorCounters. Silence up to --peer-timeout is waited out; a Sensor back from
 // a restart (transport::PartnerWatch) starts the wait again.
 #include <chrono>
 #include <cstdint>
@@ -10,20 +10,16 @@
 #include <optional>
 #include <string>
 
-#include "mapcomm/app/RunJournal.hpp"
+#include "mapcomm/runtime/RunJournal.hpp"
 #include "mapcomm/core/Messages.hpp"
 #include "mapcomm/core/Scenario.hpp"
 #include "mapcomm/core/SensorChannel.hpp"
 #include "mapcomm/transport/DdsSession.hpp"
 #include "mapcomm/transport/Handshake.hpp"
 
-namespace mapcomm::actor {
+namespace mapcomm::runtime {
 
-/// `seconds` (a scenario's or a command line's duration) as whole milliseconds, truncated toward
-/// zero (0.0505 s -> 50 ms).
-std::chrono::milliseconds toMilliseconds(double seconds);
-
-class SensorLink : public SensorChannel {
+class DdsSensorChannel : public SensorChannel {
  public:
 
   /// `channel.resendSeconds` (s): the plan is sent again after this much silence;
@@ -31,8 +27,8 @@ class SensorLink : public SensorChannel {
   /// `peerTimeout`: the longest wait for a silent Sensor, per exchange.
   /// Precondition: `session` (role Actor, bound to the Sensor by the handshake), `counters` and
   /// `watch` (on the same session) outlive the link.
-  SensorLink(transport::DdsSession& session, const ChannelParams& channel, std::chrono::milliseconds peerTimeout,
-             app::ActorCounters& counters, transport::PartnerWatch& watch);
+  DdsSensorChannel(transport::DdsSession& session, const ChannelParams& channel, std::chrono::milliseconds peerTimeout,
+             runtime::ActorCounters& counters, transport::PartnerWatch& watch);
 
   /// Sends the plan (again every channel.resend) until the abstraction of its step arrives and
   /// `apply` accepts it. Waits up to --peer-timeout for a silent Sensor, counting one sensor
@@ -69,8 +65,8 @@ class SensorLink : public SensorChannel {
   transport::DdsSession& session_;
   std::optional<std::uint32_t> lastApplied_;
   std::chrono::milliseconds resend_, silent_, peerTimeout_;
-  app::ActorCounters& counters_;
+  runtime::ActorCounters& counters_;
   transport::PartnerWatch& watch_;
 };
 
-}  // namespace mapcomm::actor
+}  // namespace mapcomm::runtime

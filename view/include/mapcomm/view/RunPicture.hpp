@@ -20,7 +20,7 @@
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
-namespace mapcomm::io {
+namespace mapcomm::view {
 
 /// What does not change during a run.
 struct RunScene {
@@ -67,7 +67,7 @@ struct RgbImage {
 
 /// The scene of a run of `loaded`: true map, prior, start, Sensor window, template names.
 /// `title` is e.g. "mars  AS  seed 1"; `totalSteps` the time bar's length.
-RunScene sceneOf(const LoadedScenario& loaded, int totalSteps, const std::string& title);
+RunScene sceneOf(const io::LoadedScenario& loaded, int totalSteps, const std::string& title);
 
 /// "<scenario>  <FRAMEWORK>  seed <seed>", the pictures' title.
 std::string runTitle(const std::string& scenarioName, const std::string& framework, std::uint64_t seed);
@@ -93,4 +93,4 @@ std::vector<std::uint8_t> encodePng(const RgbImage& image);
 /// Writes a PNG atomically (temporary file, then rename); throws naming the file on failure.
 void writePng(const std::string& path, const RgbImage& image);
 
-}  // namespace mapcomm::io
+}  // namespace mapcomm::view

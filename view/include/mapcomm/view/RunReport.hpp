@@ -7,12 +7,12 @@
 
 #include "mapcomm/io/Results.hpp"
 
-namespace mapcomm::io {
+namespace mapcomm::view {
 
 /// The page's HTML. `finalMapPng` is embedded as a data: URL.
-std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_t>& finalMapPng);
+std::string runReportHtml(const io::RunOutput& output, const std::vector<std::uint8_t>& finalMapPng);
 
 /// Standard base64 (RFC 4648, with padding).
 std::string base64(const std::vector<std::uint8_t>& bytes);
 
-}  // namespace mapcomm::io
+}  // namespace mapcomm::view

@@ -2,7 +2,7 @@
 // The live view of a running Actor (mapcomm-actor --view PORT): an HTTP server on 127.0.0.1
 // only (cpp-httplib) with
 //   /             a page that refreshes itself: the picture and the counters
-//   /map.png      the current picture (io::drawRunPicture: estimate, faded true map, paths, plan,
+//   /map.png      the current picture (view::drawRunPicture: estimate, faded true map, paths, plan,
 //                 the Sensor's window, markers, scale)
 //   /status.json  {"step": N, "bits": .., "messages": .., "cost": .., "theta": .., ...}
 //
@@ -16,7 +16,7 @@
 #include "mapcomm/core/ActorAgent.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
-namespace mapcomm::app {
+namespace mapcomm::view {
 
 /// Throws std::invalid_argument naming --view if `port` is outside 1..65535 or 127.0.0.1:port
 /// cannot be bound (in use). For launchers that check before starting anything.
@@ -47,4 +47,4 @@ class LiveView {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::view

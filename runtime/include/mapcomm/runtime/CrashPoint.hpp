@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <string>
 
-namespace mapcomm::app {
+namespace mapcomm::runtime {
 
 /// Sends this process SIGKILL if MAPCOMM_TEST_CRASH is `kind` (step < 0) or "kind:step", SIGSTOP
 /// if MAPCOMM_TEST_STALL is.
 void crashPoint(const char* kind, std::int64_t step = -1);
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::runtime

@@ -1,4 +1,4 @@
-#include "mapcomm/io/RunPicture.hpp"
+#include "mapcomm/view/RunPicture.hpp"
 
 #include "mapcomm/io/Files.hpp"
 
@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace mapcomm::io {
+namespace mapcomm::view {
 namespace {
 
 // Colours, BGR (OpenCV's order), one per layer; the legend lists the same ones.
@@ -204,7 +204,7 @@ cv::Mat toBgr(const RgbImage& image) {
 
 }  // namespace
 
-RunScene sceneOf(const LoadedScenario& loaded, int totalSteps, const std::string& title) {
+RunScene sceneOf(const io::LoadedScenario& loaded, int totalSteps, const std::string& title) {
   RunScene scene;
   scene.grid = loaded.map.shape();
   scene.truth = loaded.map.values();
@@ -307,7 +307,7 @@ std::vector<std::uint8_t> encodePng(const RgbImage& image) {
 
 void writePng(const std::string& path, const RgbImage& image) {
   const std::vector<std::uint8_t> bytes = encodePng(image);
-  writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
+  io::writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
-}  // namespace mapcomm::io
+}  // namespace mapcomm::view

@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "TinyScenario.hpp"
-#include "mapcomm/io/RunPicture.hpp"
-#include "mapcomm/io/RunReport.hpp"
+#include "mapcomm/view/RunPicture.hpp"
+#include "mapcomm/view/RunReport.hpp"
 
-namespace mapcomm::io {
+namespace mapcomm::view {
 namespace {
 
 constexpr int kSide = 100;
@@ -132,9 +132,9 @@ TEST(RunReportTest, Base64MatchesTheRfcExamples) {
 
 TEST(RunReportTest, TheReportEmbedsTheMapAndShowsEveryTemplateUsed) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("mapcomm-report-" + std::to_string(::getpid()));
-  const LoadedScenario loaded = loadScenario(testing::writeTinyScenario(folder));
+  const io::LoadedScenario loaded = io::loadScenario(testing::writeTinyScenario(folder));
   std::filesystem::remove_all(folder);
-  RunOutput output;
+  io::RunOutput output;
   output.scenarioName = "tiny";
   output.source.loaded = &loaded;
   for (int i = 0; i < 3; ++i) {
@@ -144,7 +144,7 @@ TEST(RunReportTest, TheReportEmbedsTheMapAndShowsEveryTemplateUsed) {
     step.bits = i == 2 ? 0 : 28;
     output.steps.push_back(step);
   }
-  output.summary = summarise(output.steps, "as", 7, true, 1.5);
+  output.summary = summarise(output.steps, Framework::AbstractionSelection, 7, true, 1.5);
   const std::string html = runReportHtml(output, {0x89, 'P', 'N', 'G'});
   EXPECT_NE(html.find("src='data:image/png;base64,iVBORw=='"), std::string::npos);
   EXPECT_NE(html.find("Template histogram"), std::string::npos);
@@ -154,4 +154,4 @@ TEST(RunReportTest, TheReportEmbedsTheMapAndShowsEveryTemplateUsed) {
 }
 
 }  // namespace
-}  // namespace mapcomm::io
+}  // namespace mapcomm::view

@@ -1,4 +1,4 @@
-#include "mapcomm/io/RunReport.hpp"
+#include "mapcomm/view/RunReport.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "mapcomm/core/GridMap.hpp"
 
-namespace mapcomm::io {
+namespace mapcomm::view {
 namespace {
 
 constexpr int kChartWidth = 720, kChartHeight = 220, kMarginLeft = 64, kMarginBottom = 34, kMarginTop = 26;
@@ -81,7 +81,7 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
-std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_t>& finalMapPng) {
+std::string runReportHtml(const io::RunOutput& output, const std::vector<std::uint8_t>& finalMapPng) {
   const RunSummary& s = output.summary;
   std::vector<double> bits, cost;
   for (const StepRecord& step : output.steps) {
@@ -97,7 +97,7 @@ std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_
     if (static_cast<std::size_t>(step.theta) >= counts.size()) counts.resize(static_cast<std::size_t>(step.theta) + 1, 0);
     ++counts[static_cast<std::size_t>(step.theta)];
   }
-  const std::string title = "mapcomm run: " + output.scenarioName + ", " + s.framework + ", seed " + std::to_string(s.seed);
+  const std::string title = "mapcomm run: " + output.scenarioName + ", " + toString(s.framework) + ", seed " + std::to_string(s.seed);
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << escapeMarkup(title) << "</title>\n"
        << "<style>body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse}"
@@ -109,7 +109,7 @@ std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_
   row("scenario", output.scenarioName);
   if (!output.source.scenarioFile.empty()) row("scenario file", output.source.scenarioFile);
   for (const std::string& o : output.source.overrides) row("--set", o);
-  row("framework", s.framework);
+  row("framework", toString(s.framework));
   row("seed", std::to_string(s.seed));
   row("steps", std::to_string(s.steps));
   row("reached the goal", s.reachedGoal ? "yes" : "no");
@@ -132,4 +132,4 @@ std::string runReportHtml(const RunOutput& output, const std::vector<std::uint8_
   return html.str();
 }
 
-}  // namespace mapcomm::io
+}  // namespace mapcomm::view
