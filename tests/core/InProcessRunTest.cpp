@@ -68,6 +68,7 @@ TEST_F(InProcessRunTest, BitsFollowTheTemplatesAndAsSendsFarLessThanFi) {
     EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value + s.bits.index);
     EXPECT_EQ(step.packedBytes, bytesForBits(step.bits));
   }
+  EXPECT_GT(as.summary.messages, 0) << "AS sent nothing: fewer bits than FI would prove nothing";
   EXPECT_LT(as.summary.bitsTotal, fi.summary.bitsTotal / 4);
 }
 
@@ -76,8 +77,8 @@ TEST_F(InProcessRunTest, SensorInformationLowersTheCost) {
   const double u = run(Framework::Uninformed, 5).summary.accumulatedCost;
   const double fi = run(Framework::FullInformation, 5).summary.accumulatedCost;
   const double as = run(Framework::AbstractionSelection, 5).summary.accumulatedCost;
-  EXPECT_LE(fi, u);
-  EXPECT_LE(as, u);
+  EXPECT_LT(fi, u);
+  EXPECT_LT(as, u);
 }
 
 TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimate) {
@@ -143,8 +144,26 @@ TEST_F(InProcessRunTest, TheObserverSeesEveryStepInOrderWithItsPlan) {
     EXPECT_EQ(seen[i].step, result.steps[i].step);
     EXPECT_EQ(seen[i].actorPosition, result.steps[i].actorPosition);
   }
+  // Observing does not change the run: the same steps (timings aside) and the same final estimate.
   const InProcessResult unobserved = run(Framework::AbstractionSelection, 5);
-  EXPECT_EQ(unobserved.summary.steps, result.summary.steps) << "observing does not change the run";
+  ASSERT_EQ(unobserved.steps.size(), result.steps.size()) << "observing changed the run";
+  for (std::size_t i = 0; i < result.steps.size(); ++i) {
+    SCOPED_TRACE("step " + std::to_string(i));
+    const StepRecord &a = result.steps[i], &b = unobserved.steps[i];
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.actorPosition, b.actorPosition);
+    EXPECT_EQ(a.goal, b.goal);
+    EXPECT_EQ(a.informed, b.informed);
+    EXPECT_EQ(a.sensorPosition, b.sensorPosition);
+    EXPECT_EQ(a.theta, b.theta);
+    EXPECT_EQ(a.k, b.k);
+    EXPECT_EQ(a.interval, b.interval);
+    EXPECT_EQ(a.bits, b.bits);
+    EXPECT_EQ(a.packedBytes, b.packedBytes);
+    EXPECT_EQ(a.enteredCost, b.enteredCost);
+  }
+  EXPECT_EQ(unobserved.finalEstimate, result.finalEstimate);
+  EXPECT_EQ(unobserved.summary.accumulatedCost, result.summary.accumulatedCost);
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ class JournalTest : public ::testing::Test {
   std::string path_;
 };
 
-// Both durabilities write the same bytes (PowerLoss only adds the syncs); the test runs each.
+// Both durabilities write the same bytes (PowerLoss only adds the syncs: BothDurabilitiesWriteTheSameBytes);
+// the test runs each.
 class JournalDurabilityTest : public JournalTest, public ::testing::WithParamInterface<io::JournalDurability> {};
 INSTANTIATE_TEST_SUITE_P(BothDurabilities, JournalDurabilityTest,
                          ::testing::Values(io::JournalDurability::ProcessCrash, io::JournalDurability::PowerLoss));
@@ -85,6 +86,27 @@ TEST_P(JournalDurabilityTest, ReadsBackWhatWasAppended) {
   }
   EXPECT_EQ(contents->tornBytes, 0u);
   EXPECT_EQ(contents->wholeBytes, fs::file_size(path_));
+}
+
+TEST_F(JournalTest, BothDurabilitiesWriteTheSameBytes) {
+  std::string written[2];
+  const io::JournalDurability durabilities[2] = {io::JournalDurability::ProcessCrash, io::JournalDurability::PowerLoss};
+  for (int d = 0; d < 2; ++d) {
+    const std::string path = (folder_ / ("durability-" + std::to_string(d) + ".journal")).string();
+    {
+      io::JournalWriter writer = io::JournalWriter::create(path, header(), durabilities[d]);
+      for (int i = 1; i <= 3; ++i) writer.append(static_cast<std::uint8_t>(i), recordData(i));
+    }
+    {  // and appended after a resume
+      const auto contents = io::readJournal(path);
+      ASSERT_TRUE(contents);
+      io::JournalWriter writer = io::JournalWriter::resume(path, *contents, durabilities[d]);
+      for (int i = 4; i <= 5; ++i) writer.append(static_cast<std::uint8_t>(i), recordData(i));
+    }
+    written[d] = readAll(path);
+  }
+  EXPECT_GT(written[0].size(), 8u);
+  EXPECT_EQ(written[0], written[1]) << "PowerLoss must only add the syncs";
 }
 
 TEST_F(JournalTest, TornTailAtEveryByteOffsetKeepsTheWholeRecordsBeforeIt) {

@@ -191,7 +191,10 @@ TEST(PlanCodingTest, HostileBodiesAreRejectedOrDecodeToAPathOnTheMap) {
       ASSERT_LT(*out.ackedStep, frame.step);
     }
   }
+  // Both sides: random bytes are mostly refused, but a decoder that refused every body (or
+  // accepted every one) fails here. Seed 4 gives 65 accepted bodies, each checked above.
   EXPECT_GT(rejected, 10000);
+  EXPECT_GE(20000 - rejected, 30) << "accepted bodies: too few reached the checks above";
   PlanPacket out;
   EXPECT_TRUE(decodePlanBody(PlanFrame{3, {}}, kGrid, std::cref(held), out).has_value());
 }

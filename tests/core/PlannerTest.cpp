@@ -68,6 +68,21 @@ TEST(PlannerTest, CostEqualsBruteForceOnRandomGrids) {
   }
 }
 
+// The paper's vertex cost, as literal values (the brute force above shares cellCost with the
+// planner, so it cannot see a wrong formula): c(p) = x + a for x <= epsilon, N (epsilon + a) above.
+TEST(PlannerTest, CellCostIsThePapersFormula) {
+  const PlannerParams params{0.5, 0.025};  // epsilon, a
+  EXPECT_DOUBLE_EQ(cellCost(0.0, params, 25), 0.025);
+  EXPECT_DOUBLE_EQ(cellCost(0.1, params, 25), 0.125);
+  EXPECT_DOUBLE_EQ(cellCost(0.5, params, 25), 0.525);    // at epsilon: still feasible
+  EXPECT_DOUBLE_EQ(cellCost(0.5001, params, 25), 13.125);  // 25 x (0.5 + 0.025)
+  EXPECT_DOUBLE_EQ(cellCost(1.0, params, 25), 13.125);   // the same for every infeasible value
+  EXPECT_DOUBLE_EQ(cellCost(1.0, params, 400), 210.0);   // N is the cell count
+  const PlannerParams defaults;  // epsilon 0.201, a 0.025
+  EXPECT_DOUBLE_EQ(cellCost(0.2, defaults, 100), 0.225);
+  EXPECT_DOUBLE_EQ(cellCost(0.3, defaults, 100), 22.6);
+}
+
 TEST(PlannerTest, AvoidsCellsAboveEpsilonWhenADetourExists) {
   // A wall of 1.0 with a gap at the bottom row: the path goes through the gap.
   const GridShape grid{5, 5};
