@@ -1,5 +1,6 @@
 // The live view's server: bad ports are refused naming --view, the counters follow publish(),
-// the page carries the counter the browser test reads, and a view that ends at once stops.
+// the page carries the counter the browser test reads, and a view that ends at once stops and
+// frees its port.
 #include "mapcomm/app/LiveView.hpp"  // first: httplib.h brings <resolv.h>, whose _res macro breaks Eigen
 
 #include <gtest/gtest.h>
@@ -37,6 +38,19 @@ class LiveViewTest : public ::testing::Test {
     ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
     ::close(fd);
     return ntohs(address.sin_port);
+  }
+  // Whether a server could listen on 127.0.0.1:port now (bound as the view binds, SO_REUSEADDR).
+  static bool canListenOn(int port) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    const int yes = 1;
+    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 && ::listen(fd, 1) == 0;
+    ::close(fd);
+    return free;
   }
   static nlohmann::json status(int port) {
     httplib::Client client("127.0.0.1", port);
@@ -105,11 +119,16 @@ TEST_F(LiveViewTest, StatusFollowsThePublishedSteps) {
   EXPECT_EQ(png->body.substr(1, 3), "PNG");
 }
 
-TEST_F(LiveViewTest, AViewThatEndsAtOnceStops) {
+TEST_F(LiveViewTest, AViewThatEndsAtOnceStopsAndFreesItsPort) {
   for (int i = 0; i < 20; ++i) {
-    LiveView view(freePort(), *loaded_, Framework::Uninformed, 1);
+    SCOPED_TRACE("view " + std::to_string(i));
+    const int port = freePort();
+    {
+      LiveView view(port, *loaded_, Framework::Uninformed, 1);
+      EXPECT_FALSE(canListenOn(port)) << "the view does not hold its port (the check below would prove nothing)";
+    }
+    EXPECT_TRUE(canListenOn(port)) << "port " << port << " is still held after the view was destroyed";
   }
-  SUCCEED() << "every server stopped and joined";
 }
 
 }  // namespace

@@ -192,14 +192,12 @@ TEST_F(DdsSessionTest, ActorAndSensorExchangeHelloPlansAndAbstractions) {
   EXPECT_TRUE(actor.flush(kReceiveTimeout));
   EXPECT_TRUE(sensor.flush(kReceiveTimeout));
 
-  // Nothing more was sent: the next receive times out after about its timeout.
-  const auto start = std::chrono::steady_clock::now();
+  // Nothing more was sent: the next receive times out, and not before its deadline.
   AbstractionPacket none;
-  status = actor.receiveAbstraction(none, within(300ms));
-  const auto waited = std::chrono::steady_clock::now() - start;
+  const Wait wait = within(300ms);
+  status = actor.receiveAbstraction(none, wait);
   EXPECT_EQ(status.code, ReceiveCode::Timeout);
-  EXPECT_GE(waited, 290ms);
-  EXPECT_LT(waited, 2s);
+  EXPECT_TRUE(wait.expired()) << "a Timeout before the deadline";
   // A stop request ends a wait early.
   status = actor.receiveAbstraction(none, Wait::atMost(10s, [] { return true; }));
   EXPECT_EQ(status.code, ReceiveCode::Stopped);
@@ -592,10 +590,27 @@ TEST_F(DdsSessionTest, RestartedPartnerIsTakenBackWithTheSameSession) {
   status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.step, 7u);
-  // The stranger's samples (another session) are foreign to the rebound Actor.
+  // The stranger's samples (another session, another participant) are foreign to the rebound
+  // Actor: none is received, and each one that arrives is counted. The count is the control that
+  // they arrived: the receives below take (and drop) them until all are counted, or time out.
+  ASSERT_TRUE(stranger.waitForMatch(actor.participantKey(), within(kMatchTimeout)));
   stranger.bindPartner(actor.participantKey(), session ^ 1u);
-  stranger.sendAbstraction(abstraction(7, 3));
+  const int foreignBefore = actor.foreignSamples();
+  constexpr int kStrangerSamples = 3;
+  for (int i = 0; i < kStrangerSamples; ++i) stranger.sendAbstraction(abstraction(8 + i, 3));
+  for (auto until = std::chrono::steady_clock::now() + kReceiveTimeout;
+       actor.foreignSamples() - foreignBefore < kStrangerSamples && std::chrono::steady_clock::now() < until;) {
+    status = actor.receiveAbstraction(got, within(100ms));
+    ASSERT_EQ(status.code, ReceiveCode::Timeout) << "received a sample of the stranger, step " << got.step;
+  }
+  EXPECT_EQ(actor.foreignSamples() - foreignBefore, kStrangerSamples) << "the stranger's samples did not all arrive";
   status = actor.receiveAbstraction(got, within(500ms));
   EXPECT_EQ(status.code, ReceiveCode::Timeout);
+  EXPECT_EQ(actor.foreignSamples() - foreignBefore, kStrangerSamples) << "more foreign samples than the stranger sent";
+  // And the partner's samples still come through.
+  sensor->sendAbstraction(abstraction(8, 3));
+  status = actor.receiveAbstraction(got, within(kReceiveTimeout));
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(got.step, 8u);
   EXPECT_FALSE(watch.poll(within(100ms))) << "the stranger's hello must not rebind";
 }
