@@ -3,7 +3,8 @@
 #
 # - Normal build (any compiler): each harness is linked with ReplayMain.cpp into
 #   fuzz_<name>_replay, and ctest runs it once over its corpus (test fuzz_replay.<name>, label
-#   fuzz). No libFuzzer needed.
+#   fuzz), checking each seed's outcome (accepted or rejected) against <name>/seeds.txt. No
+#   libFuzzer needed.
 # - MAPCOMM_FUZZ=ON (clang): each harness is linked with libFuzzer into fuzz_<name>, the whole
 #   project being built with ASan + UBSan (top-level CMakeLists.txt); scripts/fuzz runs them.
 #   ctest then replays the corpus with the libFuzzer binary (-runs=0).
@@ -21,7 +22,8 @@ function(mapcomm_fuzz_harness name)
   else()
     set(target fuzz_${name}_replay)
     add_executable(${target} ${name}/Fuzz.cpp ReplayMain.cpp)
-    add_test(NAME fuzz_replay.${name} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/corpus)
+    add_test(NAME fuzz_replay.${name} COMMAND ${target} --expect ${CMAKE_CURRENT_SOURCE_DIR}/${name}/seeds.txt
+             ${CMAKE_CURRENT_SOURCE_DIR}/${name}/corpus)
   endif()
   target_link_libraries(${target} PRIVATE ${ARGN})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

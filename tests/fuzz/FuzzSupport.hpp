@@ -22,6 +22,15 @@
 
 namespace mapcomm::fuzz {
 
+/// The outcome of the input being run, for the replay driver (ReplayMain.cpp), which checks each
+/// seed's expected outcome (<harness>/seeds.txt): a harness calls markAccepted() once the code
+/// under test accepted the input and every check on it passed. libFuzzer does not look at it.
+inline bool& lastInputAccepted() {
+  static bool accepted = false;
+  return accepted;
+}
+inline void markAccepted() { lastInputAccepted() = true; }
+
 /// A fresh folder under $TMPDIR (or /tmp), removed when the process exits normally. One per
 /// process: libFuzzer runs one input at a time, so files in it are rewritten for every input.
 inline const std::filesystem::path& scratchFolder() {

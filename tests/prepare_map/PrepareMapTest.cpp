@@ -440,12 +440,19 @@ TEST_F(PrepareMapTool, NodataInTheWindowIsRefusedWithTheCount) {
   std::mt19937 rng(47);
   std::vector<double> y = randomElevations(rng, 48);
   const double noData = -9999.0;
-  y[9] = y[10] = y[20] = noData;  // cells [1,3], [1,4], [3,2] of a 6 x 8 DEM
+  y[9] = y[10] = y[20] = noData;  // cells [1,1], [1,2], [2,4] of a 6 x 8 DEM (rows x cols)
   const std::string dem = writeDem("dem.tif", y, 6, 8, "GTiff", &noData);
   expectRefused({dem, "--out", path("map.png")}, "3 of the 48 cells");
-  // A window clear of nodata whose neighbour ring touches it works (the nodata neighbours drop).
+  // A window clear of nodata whose neighbour ring touches it works (the nodata neighbours drop):
+  // window cells [2..5, 5..7]; the nodata cell [2,4] neighbours window cells [2,5] and [3,5].
   const RunResult r = run({dem, "--out", path("map.png"), "--window", "5,2,3,4"});
-  EXPECT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::vector<double> stored;  // Float32 storage, as the tool reads it
+  for (double v : y) stored.push_back(static_cast<float>(v));
+  std::vector<double> z = crop(bruteForceZ(stored, 6, 8), 8, PixelWindow{5, 2, 3, 4});
+  z[0] -= std::fabs(stored[2 * 8 + 5] - stored[2 * 8 + 4]);  // [2,5]: window row 0, col 0
+  z[3] -= std::fabs(stored[3 * 8 + 5] - stored[2 * 8 + 4]);  // [3,5]: window row 1, col 0
+  expectValues(path("map.png"), bruteForceNormalise(z), 4, 3);
 }
 
 TEST_F(PrepareMapTool, UsageErrors) {

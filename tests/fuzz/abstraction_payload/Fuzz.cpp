@@ -56,5 +56,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i + 1 < again.size(); ++i) FUZZ_CHECK(again[i] == packet.payload[i]);
   const std::uint8_t mask = static_cast<std::uint8_t>(0xFFu << padding);
   FUZZ_CHECK((again.back() & mask) == (packet.payload.back() & mask));
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

@@ -44,5 +44,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int full = book.fullResolutionIndex();
   FUZZ_CHECK(full >= -1 && full < book.size());
   if (full >= 0) FUZZ_CHECK(book.at(full).compressedCellCount() == cells);
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

@@ -33,5 +33,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(grid.rows > 0 && grid.cols > 0);
   FUZZ_CHECK(map.values().size() == static_cast<std::size_t>(grid.rows) * static_cast<std::size_t>(grid.cols));
   for (const double v : map.values()) FUZZ_CHECK(v >= 0.0 && v <= 1.0);
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

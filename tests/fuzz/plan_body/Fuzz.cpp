@@ -63,5 +63,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mapcomm::PlanPacket roundTrip;
   FUZZ_CHECK(!mapcomm::decodePlanBody(again, kGrid, referenceFor, roundTrip));
   FUZZ_CHECK(samePlan(plan, roundTrip));
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

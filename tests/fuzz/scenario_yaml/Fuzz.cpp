@@ -75,5 +75,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(s.bits.value >= 1 && s.bits.value <= 16);
   FUZZ_CHECK(loaded.codebook.fullResolutionIndex() >= 0);
   FUZZ_CHECK(mapcomm::io::loadScenario(path, overrides).hash == loaded.hash);
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

@@ -18,5 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(session == sample.session() && packet.step == sample.step() && packet.payload == sample.payload());
   FUZZ_CHECK(mapcomm::transport::toWire(session, packet) == sample);
   FUZZ_CHECK(mapcomm::transport::serializedSize(sample) == 16 + packet.payload.size());
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

@@ -17,5 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(mapcomm::transport::toWire(hello) == sample);
   mapcomm::transport::HelloInfo again;
   FUZZ_CHECK(!mapcomm::transport::fromWire(mapcomm::transport::toWire(hello), again) && again == hello);
+  mapcomm::fuzz::markAccepted();
   return 0;
 }

@@ -16,5 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(session == sample.session() && frame.step == sample.step() && frame.body == sample.body());
   FUZZ_CHECK(mapcomm::transport::toWire(session, frame) == sample);
   FUZZ_CHECK(mapcomm::transport::serializedSize(sample) == 16 + frame.body.size());
+  mapcomm::fuzz::markAccepted();
   return 0;
 }
