@@ -1,5 +1,7 @@
-# Shared set-up for the system tests: paths, a private folder, a DDS domain of its own.
+# Shared set-up for the system tests: paths, a private folder, a DDS domain of its own, the skip
+# helpers (tests/support/skip.sh).
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../support/skip.sh"
 BUILD=$(cd "$1" && pwd)
 BIN=$BUILD/bin
 TBIN=$BUILD/tests/bin

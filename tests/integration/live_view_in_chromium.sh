@@ -6,7 +6,7 @@ source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
 MARS=$SOURCE/scenarios/mars/scenario.yaml
 CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
-[ -n "$CHROMIUM" ] || { echo "SKIP: chromium is not installed (scripts/install-deps installs it)"; exit 77; }
+[ -n "$CHROMIUM" ] || skip "chromium is not installed (scripts/install-deps installs it)"
 
 free_port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 browser() {  # browser ARGS... URL: one headless Chromium with a fresh profile

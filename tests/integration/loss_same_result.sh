@@ -2,10 +2,10 @@
 # and then 50 % of all UDP datagrams at random (nftables), the two programs end with exactly the
 # loss-free result (steps, templates, bits, cost, final estimate), because the Actor resends its
 # plan, the Sensor resends its stored abstraction, and the mirror counts only acknowledged ones.
-# Skipped (exit 77) with the reason when the machine does not allow it.
+# Skipped (exit 77) with the reason when the machine does not allow it; under CI=true that fails.
 source "$(dirname "$0")/common.sh"
-if [ "$(id -u)" != 0 ]; then echo "SKIP: needs root for a private network namespace"; exit 77; fi
-for tool in unshare nft ip; do command -v $tool > /dev/null || { echo "SKIP: needs $tool"; exit 77; }; done
+[ "$(id -u)" = 0 ] || skip_without_rights "needs root for a private network namespace"
+for tool in unshare nft ip; do command -v $tool > /dev/null || skip_without_rights "needs $tool"; done
 "$BIN/mapcomm-simulate" "$SCENARIO" --framework as --seed 3 --out "$WORK/ref" > /dev/null
 # Discovery on a lossy link: the default profile announces a participant once (and every 10 s);
 # at 50 % loss that can miss the 30 s handshake. This test is about the run, so it announces more

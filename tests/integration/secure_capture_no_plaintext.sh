@@ -4,10 +4,11 @@
 # submessage (CDR payload, not a Hello) less its encapsulation and session id: step, length and
 # bit-packed payload, the bytes a rerun repeats exactly (the session id is random). None of these
 # byte strings may occur anywhere in the secured capture's UDP payloads, and the secured capture
-# must carry encrypted submessages (SEC_BODY). Needs root and dumpcap (skipped otherwise).
+# must carry encrypted submessages (SEC_BODY). Needs root and dumpcap (skipped otherwise;
+# under CI=true that fails).
 source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
-[ "$(id -u)" = 0 ] && command -v dumpcap > /dev/null || { echo "SKIP: needs root and dumpcap"; exit 77; }
+[ "$(id -u)" = 0 ] && command -v dumpcap > /dev/null || skip_without_rights "needs root and dumpcap"  # CI=true: fails
 "$SOURCE/scripts/make-security" "$WORK/sec" > /dev/null || fail "make-security"
 capture() { capture_run "$1" 5 "${@:2}"; }  # name, mapcomm-run flags...
 capture plain

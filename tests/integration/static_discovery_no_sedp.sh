@@ -3,10 +3,11 @@
 # How: capture a run with the default profile and one with loopback-shared.xml (SEDP) on this
 # test's DDS ports; count the DATA / HEARTBEAT / ACKNACK / GAP submessages of the builtin SEDP
 # endpoints (rtps_capture.py endpoints). The SEDP count of the second run shows that the count
-# sees SEDP when there is some. Needs root and dumpcap (skipped otherwise).
+# sees SEDP when there is some. Needs root and dumpcap (skipped otherwise;
+# under CI=true that fails).
 source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
-[ "$(id -u)" = 0 ] && command -v dumpcap > /dev/null || { echo "SKIP: needs root and dumpcap"; exit 77; }
+[ "$(id -u)" = 0 ] && command -v dumpcap > /dev/null || skip_without_rights "needs root and dumpcap"  # CI=true: fails
 capture() {  # name, mapcomm-run flags...
   capture_run "$1" 3 "${@:2}"
   python3 "$SOURCE/tests/integration/rtps_capture.py" endpoints "$WORK/$1.pcap" > "$WORK/$1.endpoints"

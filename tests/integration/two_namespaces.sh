@@ -1,15 +1,16 @@
 # The two executables in two network namespaces joined by a veth pair that this test creates
 # and removes, with the two-host profile (the one docker-compose.yml uses) and initial peers:
-# the data really crosses the veth, and the result equals the loopback/in-process one.
-# Skipped (exit 77) with the reason when the machine does not allow it.
+# the data really crosses the veth, and the result (steps and final estimate) equals the
+# in-process one.
+# Skipped (exit 77) with the reason when the machine does not allow it; under CI=true that fails.
 source "$(dirname "$0")/common.sh"
 SOURCE=$(cd "$(dirname "$0")/../.." && pwd)
-if [ "$(id -u)" != 0 ]; then echo "SKIP: needs root to create network namespaces"; exit 77; fi
-if ! command -v ip > /dev/null; then echo "SKIP: needs 'ip' (iproute2)"; exit 77; fi
+[ "$(id -u)" = 0 ] || skip_without_rights "needs root to create network namespaces"
+command -v ip > /dev/null || skip_without_rights "needs 'ip' (iproute2)"
 A=mapcomm-a-$$; S=mapcomm-s-$$; VA=mcva$$; VS=mcvs$$
 cleanup() { ip netns del $A 2>/dev/null || true; ip netns del $S 2>/dev/null || true; ip link del $VA 2>/dev/null || true; rm -rf "$WORK"; }
 trap cleanup EXIT
-if ! ip netns add $A 2>/dev/null || ! ip netns add $S 2>/dev/null; then echo "SKIP: cannot create network namespaces here"; exit 77; fi
+if ! ip netns add $A 2>/dev/null || ! ip netns add $S 2>/dev/null; then skip_without_rights "cannot create network namespaces here"; fi
 ip link add $VA type veth peer name $VS
 ip link set $VA netns $A; ip link set $VS netns $S
 NET=10.$(( 100 + $$ % 100 )).$(( $$ % 250 ))
@@ -26,6 +27,7 @@ wait $sensor || { cat "$WORK/sensor.log"; fail "sensor"; }
 rx=$(ip -n $A -s link show $VA | awk '/RX:/ { getline; print $1 }')
 "$BIN/mapcomm-simulate" "$SCENARIO" --framework as --seed 6 --out "$WORK/ref" > /dev/null
 diff <(cut -d, -f1-12 "$WORK/a/steps.csv") <(cut -d, -f1-12 "$WORK/ref/steps.csv") || fail "steps differ from loopback"
+cmp "$WORK/a/estimate.csv" "$WORK/ref/estimate.csv" || fail "the final estimate differs from the in-process one"
 [ "$(json "$WORK/a/summary.json" messages)" -gt 0 ] || fail "no abstraction crossed the veth"
 [ "$(json "$WORK/a/summary.json" sensor_timeouts)" = 0 ] || fail "timeouts across the veth"
 echo "same result across the veth ($(json "$WORK/a/summary.json" messages) abstractions, $rx bytes received by the Actor's side)"

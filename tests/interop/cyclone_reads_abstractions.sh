@@ -3,7 +3,8 @@
 # A Cyclone DDS C reader (mapcomm-cyclone-reader) subscribes to the abstraction topic, then
 # mapcomm-run runs the Sensor and the Actor (Fast DDS) on the tiny scenario. Every abstraction the
 # Actor applied must have been received and decoded by the Cyclone reader, with the payload
-# length the Actor recorded.
+# length the Actor recorded and the payload bytes the Sensor sent (their CRC-32, which the
+# Sensor's journal, sensor.journal, holds for every abstraction before it is sent).
 #   usage: cyclone_reads_abstractions.sh BUILD_DIR
 # Exit 0 pass, 1 fail, 77 skipped (the reader is not built: no Cyclone DDS).
 # Network: loopback only (Fast DDS: loopback-shared.xml, whose dynamic endpoint discovery lets a
@@ -12,7 +13,7 @@
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../integration/common.sh"
 READER=$TBIN/mapcomm-cyclone-reader
-[ -x "$READER" ] || { echo "SKIP: $READER is not built (no Cyclone DDS)"; exit 77; }
+[ -x "$READER" ] || skip "$READER is not built (no Cyclone DDS)"
 # A domain of one's own (MAPCOMM_INTEROP_DOMAIN overrides the pid-derived one of common.sh).
 DOMAIN=${MAPCOMM_INTEROP_DOMAIN:-$DOMAIN}
 export MAPCOMM_DDS_DOMAIN=$DOMAIN
@@ -53,29 +54,52 @@ for _ in $(seq 100); do
 done
 stop_reader
 
-# Each abstraction the Actor applied (steps.csv: a row with informed = 1 where that column
-# exists, else a row with k > 0) must be in the reader's output with the same step, and with
+# Each abstraction the Actor applied (steps.csv: a row with exchange = 1) must be in the reader's
+# output with the same step, with the bytes the Sensor sent (above), and with
 # the payload length the Actor recorded: packed_bytes, and cdr_bytes (the CDR size) = 16 + the
 # payload length, the fixed part of Abstraction's CDR in every version of idl/mapcomm.idl. Without --wait-for-readers the Sensor may write before its
 # writer has matched this reader (a volatile writer does not resend to late readers): then the
 # first applied abstractions may be missing, but from the first one received on, none may be.
-python3 - "$WORK/run/steps.csv" "$WORK/cyclone.csv" "$MESSAGES" "${#WAIT_ARGS[@]}" <<'PY' || { sed -n '1,5p' "$WORK/cyclone.log" >&2; exit 1; }
-import csv, sys
-steps_file, cyclone_file, messages, waited = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4] != "0"
+python3 - "$WORK/run/steps.csv" "$WORK/cyclone.csv" "$MESSAGES" "${#WAIT_ARGS[@]}" "$WORK/run/sensor.journal" <<'PY' || { sed -n '1,5p' "$WORK/cyclone.log" >&2; exit 1; }
+import csv, struct, sys, zlib
+steps_file, cyclone_file, messages, waited, journal_file = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4] != "0", sys.argv[5]
 with open(steps_file) as f:
     rows = list(csv.DictReader(f))
 if not rows:
     sys.exit("FAIL: steps.csv has no rows")
-informed_key = "informed" if "informed" in rows[0] else None
-applied = [r for r in rows if (r[informed_key] == "1" if informed_key else int(r["k"]) > 0)]
+if "exchange" not in rows[0]:
+    sys.exit(f"FAIL: steps.csv has no column 'exchange' (an abstraction applied): {list(rows[0])}")
+applied = [r for r in rows if r["exchange"] == "1"]
 if len(applied) != messages:
     sys.exit(f"FAIL: steps.csv has {len(applied)} rows with an applied abstraction, the summary says {messages}")
-received = {}
+
+# The Sensor's journal (common/io/Journal.hpp; app/RunJournal.cpp): "MCJRNL01", then records of
+# u32 length n, u32 CRC-32, u8 type, n - 1 data bytes (little-endian). An Answered record (type 2)
+# is u32 step, u32 length + the plan body, f64 encoder ms, u32 CRC-32 of the abstraction payload.
+journal = open(journal_file, "rb").read()
+if journal[:8] != b"MCJRNL01":
+    sys.exit(f"FAIL: {journal_file} is not a journal")
+sent_crc, at = {}, 8
+while at + 9 <= len(journal):
+    n, _ = struct.unpack_from("<II", journal, at)
+    kind, data = journal[at + 8], journal[at + 9:at + 8 + n]
+    at += 8 + n
+    if kind == 2:
+        step, body = struct.unpack_from("<II", data)
+        sent_crc[step] = struct.unpack_from("<I", data, 8 + body + 8)[0]
+if len(sent_crc) < messages:
+    sys.exit(f"FAIL: {journal_file} holds {len(sent_crc)} answered plans, fewer than the {messages} applied")
+
+received, wrong_bytes = {}, []
 for line in open(cyclone_file):
     step, length, hexdata = line.strip().split(",")
     if len(hexdata) != 2 * int(length):
         sys.exit(f"FAIL: the reader printed a payload of {len(hexdata) // 2} bytes for length {length}: {line!r}")
     received.setdefault(int(step), set()).add(int(length))
+    if int(length) > 0 and zlib.crc32(bytes.fromhex(hexdata)) != sent_crc.get(int(step)):  # 0: a bye, not journaled
+        wrong_bytes.append(f"step {step}: the payload Cyclone read is not the one the Sensor sent")
+if wrong_bytes:
+    sys.exit("FAIL: " + "; ".join(wrong_bytes[:5]) + f" ({len(wrong_bytes)} samples)")
 problems = []
 first = next((i for i, r in enumerate(applied) if int(r["step"]) in received), None)
 if first is None:
@@ -101,5 +125,6 @@ if problems:
         print("  " + p, file=sys.stderr)
     sys.exit(1)
 print(f"Cyclone DDS read all {len(applied)} applied abstractions (from the first it received) with the Actor's payload lengths"
+      f" and the Sensor's payload bytes"
       f" ({sum(len(v) for v in received.values())} distinct samples received)")
 PY

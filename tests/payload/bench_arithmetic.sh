@@ -18,14 +18,15 @@
 set -euo pipefail
 BUILD=$(cd "$1" && pwd)
 SRC=$(cd "$2" && pwd)
-skip() { echo "SKIP: $*"; exit 77; }
+source "$SRC/tests/support/skip.sh"
 fail() { echo "FAIL: $*" >&2; exit 1; }
-command -v tshark > /dev/null || skip "tshark is not installed (apt-get install tshark)"
-command -v dumpcap > /dev/null || skip "dumpcap is not installed (apt-get install tshark)"
+# Skips (exit 77) without tshark, dumpcap or the right to capture on lo; under CI=true they fail.
+command -v tshark > /dev/null || skip_without_rights "tshark is not installed (apt-get install tshark)"
+command -v dumpcap > /dev/null || skip_without_rights "dumpcap is not installed (apt-get install tshark)"
 WORK=$(mktemp -d /tmp/mapcomm-payload-test.XXXXXX)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$WORK"' EXIT
 if ! timeout 20 dumpcap -i lo -f "udp port 9" -a duration:1 -q -w "$WORK/probe.pcapng" > "$WORK/probe.log" 2>&1; then
-  skip "cannot capture on lo (run as root or give dumpcap CAP_NET_RAW): $(grep -m 1 -i -E "permission|error|dumpcap:" "$WORK/probe.log" || tail -n 1 "$WORK/probe.log")"
+  skip_without_rights "cannot capture on lo (run as root or give dumpcap CAP_NET_RAW): $(grep -m 1 -i -E "permission|error|dumpcap:" "$WORK/probe.log" || tail -n 1 "$WORK/probe.log")"
 fi
 SCENARIO=$(timeout 60 "$BUILD/tests/bin/mapcomm-write-tiny-scenario" "$WORK/tiny")
 timeout 270 "$SRC/bench/payload/run-payload-bench" --scenario "$SCENARIO" --build "$BUILD" --out "$WORK/out" \
