@@ -1,7 +1,9 @@
 # Every program that takes arguments refuses a bad one the same way: exit 2, a message on stderr
 # from the program under its own name that names the argument (or quotes the value as typed),
-# within a second and before any work (an unwritable --out is found before the DDS handshake),
-# and mapcomm-run leaves no folder behind for a run it refused.
+# before any work: an unwritable --out is found before the scenario is loaded (so before any DDS
+# handshake), its error being the only line the program prints; and mapcomm-run leaves no folder
+# behind for a run it refused. No time is measured: a program that waited for a peer instead
+# (30 s by default) is stopped by `timeout 20` and fails on its exit code.
 source "$(dirname "$0")/common.sh"
 mkdir -p "$WORK/ok"
 printf '<?xml version="1.0"?>\n<dds><profiles><participant profile_name="x" is_default_profile="true">\n' > "$WORK/broken.xml"
@@ -70,31 +72,18 @@ for row in "${TABLE[@]}"; do
     [ "$program" = mapcomm-decoder-timing ] && continue  # built only with Ipopt
     fail "$BIN/$program is missing"
   fi
-  # An unwritable --out within 1 s (before the handshake: the Actor would wait 30 s for a
-  # Sensor); any other bad argument well before a handshake timeout. On a loaded machine merely
-  # starting a program (loading Fast DDS) can take a second, so the 1 s is counted on top of the
-  # time `PROGRAM --help` takes just before, and gets three attempts: a program that did any work
-  # first (a DDS participant, a handshake, a mission) never makes it.
-  limit=5000 attempts=1
-  if [ "$fragment" = --out ]; then
-    start=$(date +%s%N)
-    "$BIN/$program" --help > /dev/null
-    limit=$(( 1000 + ($(date +%s%N) - start) / 1000000 )) attempts=3
-  fi
-  for attempt in $(seq 1 $attempts); do
-    start=$(date +%s%N)
-    set +e
-    timeout 20 "$BIN/$program" "${args[@]}" > "$WORK/stdout" 2> "$WORK/stderr"
-    rc=$?
-    set -e
-    ms=$(( ($(date +%s%N) - start) / 1000000 ))
-    [ $ms -lt $limit ] && break
-  done
+  set +e
+  timeout 20 "$BIN/$program" "${args[@]}" > "$WORK/stdout" 2> "$WORK/stderr"
+  rc=$?
+  set -e
   what="$program ${args[*]}"
   [ $rc = 2 ] || { cat "$WORK/stdout" "$WORK/stderr"; fail "$what: exit $rc, expected 2"; }
   grep -q "^$program: error: " "$WORK/stderr" || { cat "$WORK/stderr"; fail "$what: no '$program: error:' line"; }
   grep -qF -- "$fragment" "$WORK/stderr" || { cat "$WORK/stderr"; fail "$what: the message does not name $fragment"; }
-  [ $ms -lt $limit ] || fail "$what: took $ms ms (limit $limit ms)"
+  if [ "$fragment" = --out ]; then  # refused first: nothing logged, no result claimed
+    [ "$(grep -c . "$WORK/stderr")" = 1 ] && [ ! -s "$WORK/stdout" ] ||
+      { cat "$WORK/stdout" "$WORK/stderr"; fail "$what: printed more than its error (work before the check of --out?)"; }
+  fi
   if [ "$program" = mapcomm-run ]; then
     ! grep -q "results in" "$WORK/stdout" || fail "$what: claims results"
     for d in "$WORK"/run-*; do [ ! -e "$d" ] || fail "$what: left the folder $d behind"; done

@@ -76,6 +76,13 @@ kill_and_resume() {
   timeout 120 "$BIN/mapcomm-$victim" $(args $name $f) --resume --out "$out/${victim:0:1}" > "$out/$victim-2.log" 2>&1 ||
     { cat "$out/$victim-2.log"; fail "$name: the resumed $victim failed"; }
   grep -h "replayed" "$out/$victim-2.log" | sed "s/^/  $name: /"
+  # A resume that ignored its journal and started again would end with the same results (the run
+  # is deterministic): the number replayed must be the one the kill point implies.
+  local replayed range
+  replayed=$(replayed_count "$out/$victim-2.log")
+  range=$(expected_replayed $victim $f "$point")
+  [ -n "$replayed" ] && [ "$replayed" -ge "${range% *}" ] && [ "$replayed" -le "${range#* }" ] ||
+    fail "$name: the resumed $victim replayed '${replayed}' from its journal, expected ${range/ / to }"
   wait $survivor || { cat "$out/$other.log"; fail "$name: the surviving $other failed"; }
   same_as_baseline "$out" $f || { tail -5 "$out/$victim-2.log"; fail "$name: the resumed run differs from the uninterrupted one"; }
   echo "$name: identical to the uninterrupted run ($(grep -c . "$out/a/steps.csv") steps.csv lines, $(grep -c . "$out/s/sensor_steps.csv") sensor_steps.csv lines)"
@@ -83,6 +90,30 @@ kill_and_resume() {
 }
 IDENTICAL=0
 free_port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+
+# replayed_count LOG: how many steps (Actor) or answered plans (Sensor) a resumed program's log
+# says it replayed from its journal.
+replayed_count() { sed -n 's/.*: replayed \([0-9]*\) \(steps\|answered plans\); .*/\1/p' "$1"; }
+# answered_through FRAMEWORK STEP: the baseline Sensor's answered plans for steps 0..STEP.
+answered_through() { awk -F, -v s="$2" 'NR > 1 && $1 <= s' "$WORK/base-$1/s/sensor_steps.csv" | wc -l; }
+# expected_replayed VICTIM FRAMEWORK POINT: "MIN MAX", what a program killed at POINT replays. The
+# Actor journals a step after its exchange, past crash point step:N (steps 0..N-1 replayed); the
+# Sensor journals an answered plan before crash points step:N and sent:N. A kill from outside
+# (external:N) comes after the log line of step N, so at least through step N.
+expected_replayed() {
+  local victim=$1 f=$2 point=$3 n=${3##*:}
+  local steps=$(( $(grep -c . "$WORK/base-$f/a/steps.csv") - 1 ))
+  local answers=$(( $(grep -c . "$WORK/base-$f/s/sensor_steps.csv") - 1 ))
+  case $victim:$point in
+    *:handshake) echo "0 0" ;;
+    actor:step:*) echo "$n $n" ;;
+    actor:done) echo "$steps $steps" ;;
+    actor:external:*) echo "$(( n + 1 )) $steps" ;;
+    sensor:step:* | sensor:sent:*) echo "$(answered_through $f $n) $(answered_through $f $n)" ;;
+    sensor:external:*) echo "$(answered_through $f $n) $answers" ;;
+    *) fail "expected_replayed: no rule for $victim at $point" ;;
+  esac
+}
 
 # Steps of a baseline: the last step of the Actor, the Sensor's answered steps (ASW: the exchanges).
 last_actor_step() { tail -1 "$WORK/base-$1/a/steps.csv" | cut -d, -f1; }

@@ -19,8 +19,11 @@ timeout 60 "$BIN/mapcomm-sensor" --scenario "$SCENARIO" --framework fi --out "$W
 sensor=$!
 timeout 60 "$BIN/mapcomm-actor" --scenario "$SCENARIO" --framework as --out "$WORK/a2" --handshake-timeout 4 > "$WORK/actor2.log" 2>&1
 actor_rc=$?
-wait $sensor
+wait $sensor; sensor_rc=$?
 set -e
-[ $actor_rc = 2 ] || fail "framework mismatch: actor exit $actor_rc"
-grep -q "framework" "$WORK/actor2.log" || fail "framework message"
+cat "$WORK/actor2.log" "$WORK/sensor2.log"
+[ $actor_rc = 2 ] || fail "framework mismatch: actor exit $actor_rc, expected 2"
+[ $sensor_rc = 2 ] || fail "framework mismatch: sensor exit $sensor_rc, expected 2"
+grep -q "refusing the Sensor: .*framework" "$WORK/actor2.log" || fail "framework mismatch: actor message"
+grep -q "refusing the Actor: .*framework" "$WORK/sensor2.log" || fail "framework mismatch: sensor message"
 echo "mismatches refused"
