@@ -606,7 +606,7 @@ TEST_F(DdsSessionTest, RestartedPartnerIsTakenBackWithTheSameSession) {
   EXPECT_EQ(actor.foreignSamples() - foreignBefore, kStrangerSamples) << "the stranger's samples did not all arrive";
   status = actor.receiveAbstraction(got, within(500ms));
   EXPECT_EQ(status.code, ReceiveCode::Timeout);
-  EXPECT_EQ(actor.foreignSamples() - foreignBefore, kStrangerSamples) << "more foreign samples than the stranger sent";
+  EXPECT_EQ(actor.foreignSamples() - foreignBefore, kStrangerSamples) << "the count changed after the drain";
   // And the partner's samples still come through.
   sensor->sendAbstraction(abstraction(8, 3));
   status = actor.receiveAbstraction(got, within(kReceiveTimeout));
