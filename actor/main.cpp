@@ -65,7 +65,7 @@ int run(const app::RunOptions& options) {
   app::logInfo("scenario " + scenario.name + ": " + std::to_string(loaded.map.shape().rows) + " x " +
                std::to_string(loaded.map.shape().cols) + " map, loaded in " + formatNumber(loaded.loadMs) +
                " ms (handshake hash " + formatNumber(loaded.hashMs) + " ms)");
-  ActorAgent actor(scenario, loaded.map, &loaded.codebook, options.framework, options.seed, app::decoderFactoryFor(scenario));
+  ActorAgent actor(scenario, loaded.map, {&loaded.codebook()}, options.framework, options.seed, 0, app::decoderFactoryFor(scenario));
   const bool informedFramework = options.framework != Framework::Uninformed;
   transport::HelloInfo mine =
       transport::makeHello("actor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);

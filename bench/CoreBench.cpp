@@ -106,9 +106,9 @@ CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Code
   };
   CpuTimedRun run;
   double t = threadCpuMs();
-  ActorAgent actor(scenario, map, &codebook, Framework::AbstractionSelection, 1, factory);
+  ActorAgent actor(scenario, map, {&codebook}, Framework::AbstractionSelection, 1, 0, factory);
   run.firstPlanMs = threadCpuMs() - t;
-  SensorAgent sensor(scenario, map, codebook, Framework::AbstractionSelection, 1);
+  SensorAgent sensor(scenario, map, {&codebook}, Framework::AbstractionSelection, 1);
   std::vector<double> decoderMs, encoderMs, plannerMs;
   while (!actor.done()) {
     const PlanPacket plan = actor.beginStep();
@@ -153,7 +153,7 @@ void MarsScenarioAS(benchmark::State& state) {
   const io::LoadedScenario loaded =
       io::loadScenario(kMars, {std::string("decoder=") + (state.range(0) != 0 ? "kalman" : "kalman-sparse")});
   CpuTimedRun run;
-  for (auto _ : state) run = runCpuTimed(loaded.scenario, loaded.map, loaded.codebook);
+  for (auto _ : state) run = runCpuTimed(loaded.scenario, loaded.map, loaded.codebook());
   report(state, run.result);
   reportCpu(state, run);
 }
@@ -177,11 +177,11 @@ std::vector<std::string> writeScaledMars(int k, const std::string& png) {
   };
   return {
       "map.file=" + png,
-      pair("actor.start", s.actor.start),
-      pair("actor.goal", s.actor.goal),
-      pair("sensor.start", s.sensor.start),
-      "sensor.path.lane_length=" + std::to_string(s.sensor.path.laneLength * k),
-      "sensor.path.lane_spacing=" + std::to_string(s.sensor.path.laneSpacing * k),
+      pair("actor.start", s.actors.front().start),
+      pair("actor.goal", s.actors.front().goal),
+      pair("sensor.start", s.sensors.front().start),
+      "sensor.path.lane_length=" + std::to_string(s.sensors.front().path.laneLength * k),
+      "sensor.path.lane_spacing=" + std::to_string(s.sensors.front().path.laneSpacing * k),
   };
 }
 
@@ -208,7 +208,7 @@ io::LoadedScenario loadScaledMars(int k, int maxSteps, bool envelope, bool costT
 void runScaledMars(benchmark::State& state, int k, int maxSteps) {
   const io::LoadedScenario mars = loadScaledMars(k, maxSteps, state.range(0) != 0, state.range(1) != 0);
   CpuTimedRun run;
-  for (auto _ : state) run = runCpuTimed(mars.scenario, mars.map, mars.codebook);
+  for (auto _ : state) run = runCpuTimed(mars.scenario, mars.map, mars.codebook());
   report(state, run.result);
   reportCpu(state, run);
   const double cells = mars.map.shape().cellCount();
@@ -241,7 +241,7 @@ void DecoderHorizon(benchmark::State& state) {
                         std::string("decoder=") + (envelope ? "kalman" : "kalman-sparse")});
   InProcessResult result;
   for (auto _ : state)
-    result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1,
+    result = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection, 1,
                           kalmanDecoderFactory(envelope ? MapEstimator::Factorisation::Envelope : MapEstimator::Factorisation::Sparse));
   double sum = 0.0, informedSum = 0.0;
   int informed = 0;

@@ -54,7 +54,7 @@ Timing runOnce(const io::LoadedScenario& loaded, int mode) {  // 0: no view, 1: 
       view->publish(actor, plan, record);
       timing.publish += seconds(before);
     };
-  runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1,
+  runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection, 1,
                app::decoderFactoryFor(loaded.scenario), observer);
   timing.wall = seconds(start);
   running = false;

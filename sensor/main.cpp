@@ -45,7 +45,7 @@ int run(const app::RunOptions& options) {
   app::logInfo("scenario " + scenario.name + ": " + std::to_string(loaded.map.shape().rows) + " x " +
                std::to_string(loaded.map.shape().cols) + " map, loaded in " + formatNumber(loaded.loadMs) +
                " ms (handshake hash " + formatNumber(loaded.hashMs) + " ms)");
-  SensorAgent sensor(scenario, loaded.map, loaded.codebook, options.framework, options.seed);
+  SensorAgent sensor(scenario, loaded.map, {&loaded.codebook()}, options.framework, options.seed);
   transport::HelloInfo mine =
       transport::makeHello("sensor", scenario.name, loaded.hash, toString(options.framework), options.seed, options.session);
   // The journal first, before any hello: a restart then always reuses the nonce the Actor saw.

@@ -91,7 +91,7 @@ TEST_F(LiveViewTest, StatusFollowsThePublishedSteps) {
   const int port = freePort();
   LiveView view(port, *loaded_, Framework::Uninformed, 1);
   EXPECT_EQ(status(port).at("step"), 0);
-  ActorAgent actor(loaded_->scenario, loaded_->map, &loaded_->codebook, Framework::Uninformed, 1);
+  ActorAgent actor(loaded_->scenario, loaded_->map, {}, Framework::Uninformed, 1);
   for (int i = 0; i < 3; ++i) {
     const PlanPacket plan = actor.beginStep();
     const StepRecord record = actor.endStep();

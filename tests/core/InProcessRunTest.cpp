@@ -21,7 +21,7 @@ class InProcessRunTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(folder_); }
   InProcessResult run(Framework f, std::uint64_t seed) {
-    return runInProcess(loaded_->scenario, loaded_->map, loaded_->codebook, f, seed);
+    return runInProcess(loaded_->scenario, loaded_->map, loaded_->codebook(), f, seed);
   }
   std::filesystem::path folder_;
   std::unique_ptr<io::LoadedScenario> loaded_;
@@ -53,12 +53,12 @@ TEST_F(InProcessRunTest, BitsFollowTheTemplatesAndAsSendsFarLessThanFi) {
   const InProcessResult as = run(Framework::AbstractionSelection, 3);
   const InProcessResult fi = run(Framework::FullInformation, 3);
   const Scenario& s = loaded_->scenario;
-  const int messages = std::min(s.sensor.horizon, fi.summary.steps);
+  const int messages = std::min(s.sensors.front().horizon, fi.summary.steps);
   EXPECT_EQ(fi.summary.messages, messages);
   long long fiBits = 0;
   for (const StepRecord& step : fi.steps) {
     if (!step.informed) continue;
-    EXPECT_EQ(step.theta, loaded_->codebook.fullResolutionIndex());
+    EXPECT_EQ(step.theta, loaded_->codebook().fullResolutionIndex());
     EXPECT_EQ(step.bits, static_cast<long long>(step.k) * s.bits.value);  // no index bits in FI
     EXPECT_EQ(step.packedBytes, bytesForBits(step.bits));
     fiBits += step.bits;
@@ -86,8 +86,8 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   const auto folder = std::filesystem::temp_directory_path() / ("mapcomm-packets-" + std::to_string(::getpid()));
   const io::LoadedScenario loaded = io::loadScenario(testing::writeTinyScenario(folder));
   std::filesystem::remove_all(folder);
-  ActorAgent actor(loaded.scenario, loaded.map, &loaded.codebook, Framework::AbstractionSelection, 1);
-  SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+  ActorAgent actor(loaded.scenario, loaded.map, {&loaded.codebook()}, Framework::AbstractionSelection, 1);
+  SensorAgent sensor(loaded.scenario, loaded.map, {&loaded.codebook()}, Framework::AbstractionSelection, 1);
   const PlanPacket plan = actor.beginStep();
   const AbstractionPacket good = sensor.respond(plan);
   const std::vector<double> before = actor.decoder().projectedMean();
@@ -118,11 +118,11 @@ TEST(AbstractionPacketTest, MalformedPacketsAreRejectedWithoutChangingTheEstimat
   AbstractionPacket outOfRange = good;
   outOfRange.payload.assign(bytesForBits(4 + 12), 0);
   outOfRange.payload[0] = 0x50;  // theta = 5
-  const auto rejection = decodeAbstraction(outOfRange, loaded.scenario.sensor.start, loaded.map.shape(), small,
+  const auto rejection = decodeAbstraction(outOfRange, loaded.scenario.sensors.front().start, loaded.map.shape(), small,
                                            Framework::AbstractionSelection, loaded.scenario.bits, decoded);
   ASSERT_TRUE(rejection.has_value());
   EXPECT_NE(rejection->reason.find("out of range"), std::string::npos);
-  const auto offMap = decodeAbstraction(good, Cell{-1, 3}, loaded.map.shape(), loaded.codebook,
+  const auto offMap = decodeAbstraction(good, Cell{-1, 3}, loaded.map.shape(), loaded.codebook(),
                                         Framework::AbstractionSelection, loaded.scenario.bits, decoded);
   ASSERT_TRUE(offMap.has_value());
   EXPECT_NE(offMap->reason.find("off the map"), std::string::npos);
@@ -132,7 +132,7 @@ TEST_F(InProcessRunTest, TheObserverSeesEveryStepInOrderWithItsPlan) {
   std::vector<StepRecord> seen;
   std::size_t plansFromTheActorsPosition = 0;
   const InProcessResult result = runInProcess(
-      loaded_->scenario, loaded_->map, loaded_->codebook, Framework::AbstractionSelection, 5, kalmanDecoderFactory(),
+      loaded_->scenario, loaded_->map, loaded_->codebook(), Framework::AbstractionSelection, 5, kalmanDecoderFactory(),
       [&](ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
         EXPECT_EQ(plan.step, static_cast<std::uint32_t>(record.step));
         if (plan.actorPosition == record.actorPosition) ++plansFromTheActorsPosition;

@@ -29,12 +29,12 @@ class ScenarioLoaderTest : public ::testing::Test {
 TEST_F(ScenarioLoaderTest, LoadsAndAppliesOverrides) {
   const std::string path = testing::writeTinyScenario(folder_);
   const io::LoadedScenario a = io::loadScenario(path);
-  EXPECT_EQ(a.scenario.actor.start, (Cell{30, 4}));
+  EXPECT_EQ(a.scenario.actors.front().start, (Cell{30, 4}));
   EXPECT_EQ(a.map.shape().rows, 40);
-  EXPECT_EQ(a.codebook.size(), 16);
+  EXPECT_EQ(a.codebook().size(), 16);
   const io::LoadedScenario b = io::loadScenario(path, {"actor.noise_variance=1e-5", "actor.start=[31, 5]"});
-  EXPECT_DOUBLE_EQ(b.scenario.actor.noiseVariance, 1e-5);
-  EXPECT_EQ(b.scenario.actor.start, (Cell{31, 5}));
+  EXPECT_DOUBLE_EQ(b.scenario.actors.front().noiseVariance, 1e-5);
+  EXPECT_EQ(b.scenario.actors.front().start, (Cell{31, 5}));
   EXPECT_NE(a.hash, b.hash);
   EXPECT_EQ(a.hash, io::loadScenario(path).hash);
   // planner.ties: its default keeps the hash of scenarios written before the key existed.

@@ -137,14 +137,14 @@ TEST(WireAwareRunTest, ExchangesFewerTimesThanAsAndReachesTheGoal) {
   const auto folder = std::filesystem::temp_directory_path() / ("mapcomm-asw-" + std::to_string(::getpid()));
   const io::LoadedScenario loaded = io::loadScenario(testing::writeTinyScenario(folder));
   std::filesystem::remove_all(folder);
-  const InProcessResult as = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 2);
-  const InProcessResult asw = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::WireAware, 2);
+  const InProcessResult as = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection, 2);
+  const InProcessResult asw = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::WireAware, 2);
   EXPECT_TRUE(asw.summary.reachedGoal);
   EXPECT_LT(asw.summary.messages, as.summary.messages);
   // Each exchange names the next one: the informed steps are exactly those announced.
   int next = 0;
   for (const StepRecord& s : asw.steps) {
-    if (s.step >= loaded.scenario.sensor.horizon) break;
+    if (s.step >= loaded.scenario.sensors.front().horizon) break;
     EXPECT_EQ(s.informed, s.step == next) << "step " << s.step;
     if (s.informed) next = s.step + s.interval;
   }

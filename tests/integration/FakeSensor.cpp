@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   ddsOverrides.domain = std::string(argv[3]);
   transport::DdsConfig config = transport::resolveDdsConfig(ddsOverrides);
   transport::DdsSession session(transport::Role::Sensor, config);
-  SensorAgent sensor(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, seed);
+  SensorAgent sensor(loaded.scenario, loaded.map, {&loaded.codebook()}, Framework::AbstractionSelection, seed);
   const transport::HandshakeResult paired = transport::handshake(
       session, transport::makeHello("sensor", loaded.scenario.name, loaded.hash, "as", seed), Wait::atMost(seconds(30)));
   if (paired.outcome != transport::HandshakeOutcome::Accepted) return 3;

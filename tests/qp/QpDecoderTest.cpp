@@ -366,9 +366,9 @@ TEST(QpDecoderTest, NoiseFreeInProcessRunReachesTheGoalLikeKalman) {
       testing::writeTinyScenario(folder), {"actor.noise_variance=1e-9", "channel.noise_variance=1e-9"});
   std::filesystem::remove_all(folder);
   const InProcessResult kalman =
-      runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1);
+      runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection, 1);
   const InProcessResult qp =
-      runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection, 1, qpDecoderFactory());
+      runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection, 1, qpDecoderFactory());
   EXPECT_TRUE(kalman.summary.reachedGoal);
   EXPECT_TRUE(qp.summary.reachedGoal);
   double kalmanMs = 0.0, qpMs = 0.0;

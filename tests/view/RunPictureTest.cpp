@@ -148,7 +148,7 @@ TEST(RunReportTest, TheReportEmbedsTheMapAndShowsEveryTemplateUsed) {
   const std::string html = runReportHtml(output, {0x89, 'P', 'N', 'G'});
   EXPECT_NE(html.find("src='data:image/png;base64,iVBORw=='"), std::string::npos);
   EXPECT_NE(html.find("Template histogram"), std::string::npos);
-  EXPECT_NE(html.find(loaded.codebook.at(1).name), std::string::npos);
+  EXPECT_NE(html.find(loaded.codebook().at(1).name), std::string::npos);
   EXPECT_NE(html.find("step 1: 28"), std::string::npos) << "the bits chart has one bar per step";
   EXPECT_EQ(html.find("src='http"), std::string::npos) << "self-contained: nothing fetched";
 }

@@ -45,7 +45,7 @@ void writeAll(int fd, const std::string& text) {
     const DecoderFactory reporting = [&](const GridShape& grid, double prior) -> std::unique_ptr<MapDecoder> {
       return std::make_unique<StepTimingDecoder>(inner(grid, prior), fd);
     };
-    const InProcessResult r = runInProcess(loaded.scenario, loaded.map, loaded.codebook, Framework::AbstractionSelection,
+    const InProcessResult r = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), Framework::AbstractionSelection,
                                            seed, reporting);
     std::vector<double> ms;
     for (const StepRecord& s : r.steps) ms.push_back(s.decoderMs);
@@ -83,7 +83,7 @@ std::string fixed(double value, int digits) {
 }
 
 std::optional<Row> runTimed(const io::LoadedScenario& loaded, std::uint64_t seed, double timeoutSeconds) {
-  const int horizon = loaded.scenario.sensor.horizon;
+  const int horizon = loaded.scenario.sensors.front().horizon;
   const std::string decoder = toString(loaded.scenario.decoder);
   Progress progress;
   progress.label = "[T^S=" + std::to_string(horizon) + " " + decoder + "]";

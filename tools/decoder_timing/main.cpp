@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
         std::vector<std::string> set = overrides;
         set.insert(set.end(), {"sensor.horizon=" + std::to_string(horizon), "decoder=" + decoder});
         const io::LoadedScenario loaded = io::loadScenario(scenarioFile, set);
-        if (loaded.scenario.actor.noiseVariance > 1e-6 || loaded.scenario.channel.noiseVariance > 1e-6)
-          app::logWarn(scenarioFile + " is not noise-free (actor " + formatNumber(loaded.scenario.actor.noiseVariance) +
+        if (loaded.scenario.actors.front().noiseVariance > 1e-6 || loaded.scenario.channel.noiseVariance > 1e-6)
+          app::logWarn(scenarioFile + " is not noise-free (actor " + formatNumber(loaded.scenario.actors.front().noiseVariance) +
                        ", channel " + formatNumber(loaded.scenario.channel.noiseVariance) + "); the QP decoder ignores noise");
         const std::optional<Row> row = runTimed(loaded, seed, runTimeout);
         if (!row) {

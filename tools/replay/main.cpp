@@ -46,7 +46,7 @@ int replay(const ReplaySettings& settings) {
   std::unique_ptr<tools::AnimationWriter> writer = tools::makeAnimationWriter(settings.out, settings.framesPerSecond);
 
   view::RunMoment moment;
-  moment.actor = loaded.scenario.actor.start;
+  moment.actor = loaded.scenario.actors.front().start;
   int frames = 0, reported = 0;
   view::RgbImage last;
   auto observe = [&](ActorAgent& actor, const PlanPacket& plan, const StepRecord& record) {
@@ -73,7 +73,7 @@ int replay(const ReplaySettings& settings) {
                 << std::endl;
     }
   };
-  const InProcessResult result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, framework, run.seed,
+  const InProcessResult result = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), framework, run.seed,
                                               app::decoderFactoryFor(loaded.scenario), observe);
   if (static_cast<int>(result.steps.size()) < total)
     throw std::runtime_error(settings.runDir + "/steps.csv: " + std::to_string(total) + " steps recorded, the re-simulation took " +

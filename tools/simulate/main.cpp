@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
         const Cell at = actor.position(), goal = actor.goal();
         progress.update(step.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bits);
       };
-      result = runInProcess(loaded.scenario, loaded.map, loaded.codebook, f, seedValue,
+      result = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), f, seedValue,
                             app::decoderFactoryFor(loaded.scenario), observer, app::stopRequested);
     }
     const bool interrupted = app::stopRequested();

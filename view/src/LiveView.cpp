@@ -229,8 +229,8 @@ LiveView::LiveView(int port, const io::LoadedScenario& loaded, Framework framewo
   v.lastPublished = std::chrono::steady_clock::now();
   v.maxSteps = loaded.scenario.maxSteps(loaded.map.shape());
   v.scene = view::sceneOf(loaded, v.maxSteps, view::runTitle(loaded.scenario.name, toString(framework), seed));
-  v.moment.actor = loaded.scenario.actor.start;
-  v.moment.goal = loaded.scenario.actor.goal;
+  v.moment.actor = loaded.scenario.actors.front().start;
+  v.moment.goal = loaded.scenario.actors.front().goal;
   // Two worker threads are plenty for one viewer; the default pool is larger.
   v.server.new_task_queue = [] { return new httplib::ThreadPool(2); };
   v.server.Get("/", [](const httplib::Request&, httplib::Response& response) { response.set_content(kPage, "text/html; charset=utf-8"); });

@@ -209,10 +209,10 @@ RunScene sceneOf(const io::LoadedScenario& loaded, int totalSteps, const std::st
   scene.grid = loaded.map.shape();
   scene.truth = loaded.map.values();
   scene.priorMean = loaded.scenario.priorMean;
-  scene.actorStart = loaded.scenario.actor.start;
-  scene.sensorWindow = loaded.scenario.sensor.window;
+  scene.actorStart = loaded.scenario.actors.front().start;
+  scene.sensorWindow = loaded.scenario.sensors.front().window;
   scene.totalSteps = totalSteps;
-  for (const CompressionTemplate& t : loaded.codebook.templates()) scene.templateNames.push_back(t.name);
+  for (const CompressionTemplate& t : loaded.codebook().templates()) scene.templateNames.push_back(t.name);
   scene.title = title;
   return scene;
 }

@@ -90,7 +90,7 @@ std::string runReportHtml(const io::RunOutput& output, const std::vector<std::ui
   }
   std::vector<std::string> names;
   if (output.source.loaded)
-    for (const CompressionTemplate& t : output.source.loaded->codebook.templates()) names.push_back(t.name);
+    for (const CompressionTemplate& t : output.source.loaded->codebook().templates()) names.push_back(t.name);
   std::vector<int> counts(names.size(), 0);
   for (const StepRecord& step : output.steps) {
     if (step.theta < 0) continue;

@@ -23,27 +23,33 @@ std::vector<Cell> toCells(const GridShape& grid, const std::vector<int>& path) {
 
 }  // namespace
 
-ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Codebook* codebook, Framework framework,
-                       std::uint64_t seed, const DecoderFactory& decoderFactory)
+ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const std::vector<const Codebook*>& codebooks,
+                       Framework framework, std::uint64_t seed, std::size_t actor, const DecoderFactory& decoderFactory)
     : scenario_(scenario),
       truth_(truth),
-      codebook_(codebook),
+      params_(scenario.actors.at(actor)),
       framework_(framework),
       quantizer_(scenario.bits.value),
       decoder_(decoderFactory(truth.shape(), scenario.priorMean)),
       planner_(truth.shape(), scenario.planner, std::min(1.0, std::max(0.0, scenario.priorMean))),
-      noise_(streamSeed(seed, StreamPurpose::ActorNoise)),
-      targetWalk_(streamSeed(seed, StreamPurpose::TargetWalk)),
-      maxSteps_(scenario.maxSteps(truth.shape())),
-      position_(scenario.actor.start),
-      goal_(scenario.actor.goal) {
+      noise_(streamSeed(seed, StreamPurpose::ActorNoise, static_cast<std::uint32_t>(actor))),
+      targetWalk_(streamSeed(seed, StreamPurpose::TargetWalk, static_cast<std::uint32_t>(actor))),
+      maxSteps_(scenario.maxSteps(truth.shape(), actor)),
+      position_(params_.start),
+      goal_(params_.goal) {
   if (framework != Framework::Uninformed) {
-    SensorLinkState link;
-    link.positions = lawnmowerPositions(scenario.sensor.start, scenario.sensor.path, scenario.sensor.horizon);
-    links_.push_back(std::move(link));
+    if (codebooks.size() != scenario.sensors.size())
+      throw std::invalid_argument("the AS, FI and ASW frameworks need one codebook per Sensor (" +
+                                  std::to_string(scenario.sensors.size()) + "), got " + std::to_string(codebooks.size()));
+    for (std::size_t i = 0; i < scenario.sensors.size(); ++i) {
+      const SensorParams& sensor = scenario.sensors[i];
+      if (codebooks[i] == nullptr) throw std::invalid_argument("no codebook for Sensor " + sensor.id);
+      SensorLinkState link;
+      link.codebook = codebooks[i];
+      link.positions = lawnmowerPositions(sensor.start, sensor.path, sensor.horizon);
+      links_.push_back(std::move(link));
+    }
   }
-  if (framework != Framework::Uninformed && codebook == nullptr)
-    throw std::invalid_argument("the AS and FI frameworks need a codebook");
   // pi*_{-1}: the plan on the prior, before any measurement.
   const auto start = SteadyClock::now();
   plan_ = planner_.plan(position_, goal_).path;
@@ -56,7 +62,7 @@ ActorAgent::ActorAgent(const Scenario& scenario, const GridMap& truth, const Cod
 
 PlanPacket ActorAgent::beginStep() {
   const GridShape& grid = truth_.shape();
-  if (scenario_.actor.goalMoves && step_ > 0 && step_ % 2 == 0) {
+  if (params_.goalMoves && step_ > 0 && step_ % 2 == 0) {
     // The target's random walk: one move to a uniformly chosen traversable 4-neighbour.
     std::vector<Cell> options;
     const Cell moves[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
@@ -74,14 +80,15 @@ PlanPacket ActorAgent::beginStep() {
   current_.actorPosition = position_;
   current_.goal = goal_;
   const auto start = SteadyClock::now();
-  std::normal_distribution<double> noise(0.0, std::sqrt(scenario_.actor.noiseVariance));
-  for (int j : windowCells(grid, scenario_.actor.window, position_))
-    decoder_->addDirect(j, truth_.at(j) + noise(noise_), scenario_.actor.noiseVariance);
+  std::normal_distribution<double> noise(0.0, std::sqrt(params_.noiseVariance));
+  for (int j : windowCells(grid, params_.window, position_))
+    decoder_->addDirect(j, truth_.at(j) + noise(noise_), params_.noiseVariance);
   current_.decoderMs += millisecondsSince(start);
 
   stepPlanPath_ = toCells(grid, plan_);
   for (std::size_t i = 0; i < links_.size(); ++i) {
     SensorLinkState& link = links_[i];
+    link.stepOthers = link.others.size();
     link.stepTrail.clear();
     if (framework_ != Framework::WireAware) continue;
     if (exchangeDue(i)) {
@@ -109,6 +116,7 @@ PlanPacket ActorAgent::planFor(std::size_t sensor) const {
   packet.path = stepPlanPath_;
   packet.ackedStep = link.lastApplied;
   packet.trail = link.stepTrail;
+  packet.others.assign(link.others.begin(), link.others.begin() + static_cast<std::ptrdiff_t>(link.stepOthers));
   return packet;
 }
 
@@ -120,7 +128,8 @@ PlanFrame ActorAgent::encodePlan(const PlanPacket& plan, std::size_t sensor) con
   // The Sensor holds the plan it answered with the abstraction we acknowledge.
   const SensorLinkState& link = links_.at(sensor);
   const std::vector<Cell>* reference = link.lastApplied ? &link.lastAppliedPlanPath : nullptr;
-  return PlanFrame{plan.step, encodePlanBody(plan, reference, truth_.shape(), framework_ == Framework::WireAware)};
+  return PlanFrame{plan.step, encodePlanBody(plan, reference, truth_.shape(), framework_ == Framework::WireAware,
+                                             static_cast<int>(links_.size()))};
 }
 
 std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& packet, std::size_t sensor) {
@@ -128,7 +137,8 @@ std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& p
   SensorLinkState& link = links_.at(sensor);
   if (packet.step != static_cast<std::uint32_t>(step_))
     return Rejection{"abstraction for step " + std::to_string(packet.step) + " at step " + std::to_string(step_)};
-  if (current_.informed) return Rejection{"duplicate abstraction for step " + std::to_string(packet.step)};
+  for (const AbstractionRecord& applied : current_.abstractions)
+    if (applied.sensor == static_cast<int>(sensor)) return Rejection{"duplicate abstraction for step " + std::to_string(packet.step)};
   if (packet.step >= link.positions.size())
     return Rejection{"abstraction for step " + std::to_string(packet.step) + " beyond the Sensor's horizon " +
                      std::to_string(link.positions.size())};
@@ -136,22 +146,38 @@ std::optional<Rejection> ActorAgent::applyAbstraction(const AbstractionPacket& p
   const Cell sensorPosition = link.positions[packet.step];
   DecodedAbstraction decoded;
   if (auto rejection =
-          decodeAbstraction(packet, sensorPosition, truth_.shape(), *codebook_, framework_, scenario_.bits, decoded))
+          decodeAbstraction(packet, sensorPosition, truth_.shape(), *link.codebook, framework_, scenario_.bits, decoded))
     return rejection;
   const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
   for (std::size_t i = 0; i < decoded.rows.size(); ++i)
     decoder_->addAverage(decoded.rows[i].cells, quantizer_.decode(decoded.codes[i]), variance);
   current_.decoderMs += millisecondsSince(start);
-  current_.informed = true;
-  current_.sensorPosition = sensorPosition;
-  current_.theta = decoded.theta;
-  current_.k = static_cast<int>(decoded.rows.size());
-  current_.bits = decoded.bits;
-  current_.packedBytes = packet.payload.size();
-  current_.interval = decoded.interval;
+  AbstractionRecord applied;
+  applied.sensor = static_cast<int>(sensor);
+  applied.sensorPosition = sensorPosition;
+  applied.theta = decoded.theta;
+  applied.k = static_cast<int>(decoded.rows.size());
+  applied.interval = decoded.interval;
+  applied.bits = decoded.bits;
+  applied.packedBytes = packet.payload.size();
+  if (!current_.informed) {
+    current_.informed = true;
+    current_.sensorPosition = sensorPosition;
+    current_.theta = decoded.theta;
+    current_.interval = decoded.interval;
+  }
+  current_.k += applied.k;
+  current_.bits += applied.bits;
+  current_.packedBytes += applied.packedBytes;
+  current_.abstractions.push_back(applied);
   link.nextExchange = packet.step + static_cast<std::uint32_t>(decoded.interval);
   link.lastApplied = packet.step;
   link.lastAppliedPlanPath = stepPlanPath_;
+  // This Sensor now holds what this step's plan listed; the others learn of this abstraction.
+  link.others.erase(link.others.begin(), link.others.begin() + static_cast<std::ptrdiff_t>(link.stepOthers));
+  link.stepOthers = 0;
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (i != sensor) links_[i].others.push_back(AppliedAbstraction{static_cast<std::uint32_t>(sensor), packet.step});
   return std::nullopt;
 }
 

@@ -36,19 +36,22 @@ LoopStep ActorLoop::step() {
     }
   }
   out.plan = actor_.beginStep();
-  ExchangeResult exchanged;
+  // Every plan of the step is made before any abstraction of the step is applied: each Sensor
+  // answers what the Actor held at the start of the step, whatever the order of the exchanges.
+  std::vector<PlanFrame> frames(links_.size());
+  for (std::size_t i = 0; i < links_.size(); ++i) frames[i] = actor_.encodePlan(i == 0 ? out.plan : actor_.planFor(i), i);
+  std::vector<ExchangeResult> exchanged(links_.size());
   for (std::size_t i = 0; i < links_.size(); ++i) {
     Link& link = links_[i];
-    const PlanPacket plan = i == 0 ? out.plan : actor_.planFor(i);
-    if (link.status == LinkStatus::Lost && link.channel->probe(actor_.encodePlan(plan, i))) link.status = LinkStatus::Paired;
+    if (link.status == LinkStatus::Lost && link.channel->probe(frames[i])) link.status = LinkStatus::Paired;
     if (link.status == LinkStatus::Paired && actor_.exchangeDue(i)) {
-      const ExchangeResult result = link.channel->exchange(actor_.encodePlan(plan, i), [&](const AbstractionPacket& packet) {
+      const ExchangeResult result = link.channel->exchange(frames[i], [&](const AbstractionPacket& packet) {
         std::optional<Rejection> rejection = actor_.applyAbstraction(packet, i);
-        if (!rejection) out.applied = packet;
+        if (!rejection && !out.applied) out.applied = packet;
         return rejection;
       });
       if (result.outcome == ExchangeOutcome::Stopped) out.stopped = true;
-      if (result.outcome == ExchangeOutcome::Applied) exchanged = result;
+      if (result.outcome == ExchangeOutcome::Applied) exchanged[i] = result;
       if (result.outcome == ExchangeOutcome::Silent) link.status = LinkStatus::Lost;
     }
     if (step < actor_.sensorHorizon(i) && (link.status == LinkStatus::Lost || link.status == LinkStatus::None))
@@ -56,8 +59,13 @@ LoopStep ActorLoop::step() {
   }
   if (hooks_.exchangesDone) hooks_.exchangesDone(step);
   out.record = actor_.endStep();
-  out.record.cdrBytes = exchanged.cdrBytes;
-  out.record.encoderMs = exchanged.encoderMs;
+  for (AbstractionRecord& applied : out.record.abstractions) {
+    const ExchangeResult& result = exchanged.at(static_cast<std::size_t>(applied.sensor));
+    applied.cdrBytes = result.cdrBytes;
+    applied.encoderMs = result.encoderMs;
+    out.record.cdrBytes += result.cdrBytes;
+    out.record.encoderMs += result.encoderMs;
+  }
   return out;
 }
 

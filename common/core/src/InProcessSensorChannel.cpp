@@ -8,6 +8,7 @@ ExchangeResult InProcessSensorChannel::exchange(const PlanFrame& frame, const Ap
   const PlanReply reply = responder_.handle(frame);
   if (reply.kind != PlanReply::Kind::Answer)
     throw std::logic_error("in-process plan rejected: " + (reply.reason.empty() ? std::string("not a new plan") : reply.reason));
+  if (log_) log_->add(static_cast<std::uint32_t>(sensorIndex_), static_cast<std::uint32_t>(actor_), reply.packet);
   if (auto problem = apply(reply.packet)) throw std::logic_error("in-process abstraction rejected: " + problem->reason);
   return ExchangeResult{ExchangeOutcome::Applied, abstractionCdrBytes(reply.packet.payload.size()), sensor_.lastEncoderMs()};
 }

@@ -100,7 +100,7 @@ Cell applyMove(const Cell& from, Move move) {
 }
 
 std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vector<Cell>* reference,
-                                         const GridShape& grid, bool withTrail) {
+                                         const GridShape& grid, bool withTrail, int teamSensors) {
   checkEncodable(plan, grid);
   BitWriter writer;
   writer.write(plan.finished ? 1 : 0, 1);
@@ -138,11 +138,27 @@ std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vect
   } else if (!plan.trail.empty()) {
     throw std::invalid_argument("plan: a trail is only sent with withTrail (ASW)");
   }
+  if (teamSensors > 1) {
+    // gamma(count + 1), then per entry: the Sensor's index in ceil(log2 teamSensors) bits and
+    // gamma(step - its step).
+    const int indexBits = bitsForCount(static_cast<std::uint32_t>(teamSensors));
+    writer.writeGamma(static_cast<std::uint32_t>(plan.others.size() + 1));
+    for (const AppliedAbstraction& other : plan.others) {
+      if (other.sensor >= static_cast<std::uint32_t>(teamSensors) || other.step >= plan.step)
+        throw std::invalid_argument("plan: an applied abstraction (sensor " + std::to_string(other.sensor) + ", step " +
+                                    std::to_string(other.step) + ") outside the team or not before step " + std::to_string(plan.step));
+      writer.write(other.sensor, indexBits);
+      writer.writeGamma(plan.step - other.step);
+    }
+  } else if (!plan.others.empty()) {
+    throw std::invalid_argument("plan: other Sensors' abstractions are only sent in a team");
+  }
   return writer.bytes();
 }
 
 std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape& grid,
-                                        const PlanReferenceLookup& referenceFor, PlanPacket& out, bool withTrail) {
+                                        const PlanReferenceLookup& referenceFor, PlanPacket& out, bool withTrail,
+                                        int teamSensors) {
   BitReader reader(frame.body);
   std::uint32_t finished = 0, acked = 0, coding = 0;
   out = PlanPacket{};
@@ -232,6 +248,23 @@ std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape&
       }
       if (!grid.contains(cell)) return reject(frame, "trail cell " + std::to_string(i) + " is off the map");
       out.trail[i] = next = cell;
+    }
+  }
+  if (teamSensors > 1) {
+    const int indexBits = bitsForCount(static_cast<std::uint32_t>(teamSensors));
+    std::uint32_t countPlusOne = 0;
+    if (!reader.readGamma(countPlusOne)) return reject(frame, "truncated list of other Sensors' abstractions");
+    const std::uint32_t count = countPlusOne - 1;
+    if (reader.remainingBits() < static_cast<std::size_t>(count) * (indexBits + 1))
+      return reject(frame, "a list of " + std::to_string(count) + " other Sensors' abstractions does not fit the body");
+    out.others.assign(count, AppliedAbstraction{});
+    for (AppliedAbstraction& other : out.others) {
+      std::uint32_t sensor = 0, back = 0;
+      if (!reader.read(indexBits, sensor) || !reader.readGamma(back)) return reject(frame, "truncated list of other Sensors' abstractions");
+      if (sensor >= static_cast<std::uint32_t>(teamSensors))
+        return reject(frame, "an abstraction of Sensor " + std::to_string(sensor) + " of a team of " + std::to_string(teamSensors));
+      if (back == 0 || back > frame.step) return reject(frame, "another Sensor's abstraction not before step " + std::to_string(frame.step));
+      other = AppliedAbstraction{sensor, frame.step - back};
     }
   }
   if (!reader.atPadding()) return reject(frame, "body has " + std::to_string(reader.remainingBits()) + " bits beyond the plan or non-zero padding");

@@ -14,7 +14,7 @@ bool skippedOurLast(const std::optional<AbstractionPacket>& last, const PlanPack
 PlanReply PlanResponder::handle(const PlanFrame& frame) {
   PlanReply reply;
   PlanPacket plan;
-  if (auto problem = sensor_.decodePlan(frame, plan)) {
+  if (auto problem = sensor_.decodePlan(frame, plan, actor_)) {
     reply.kind = PlanReply::Kind::Reject;
     reply.reason = "a plan: " + problem->reason;
     return reply;
@@ -34,7 +34,7 @@ PlanReply PlanResponder::handle(const PlanFrame& frame) {
     reply.packet = *answered_;
     return reply;
   }
-  reply.expected = sensor_.nextExchange();
+  reply.expected = sensor_.nextExchange(actor_);
   const std::uint32_t horizon = static_cast<std::uint32_t>(sensor_.horizon());
   if (plan.step < reply.expected && !skippedOurLast(answered_, plan)) {
     reply.kind = PlanReply::Kind::Reject;
@@ -46,9 +46,14 @@ PlanReply PlanResponder::handle(const PlanFrame& frame) {
     reply.reason = "a plan for step " + std::to_string(plan.step) + ": beyond the horizon " + std::to_string(horizon);
     return reply;
   }
+  if (const std::optional<AppliedAbstraction> missing = sensor_.missingPeerAbstraction(plan, actor_)) {
+    reply.kind = PlanReply::Kind::Wait;
+    reply.missing = *missing;
+    return reply;
+  }
   reply.kind = PlanReply::Kind::Answer;
   reply.joined = plan.step != reply.expected;
-  reply.packet = sensor_.respond(plan);
+  reply.packet = sensor_.respond(plan, actor_);
   answered_ = reply.packet;
   return reply;
 }

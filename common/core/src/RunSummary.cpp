@@ -44,7 +44,7 @@ RunSummary summarise(const std::vector<StepRecord>& steps, Framework framework, 
     summary.packedBytesTotal += static_cast<long long>(s.packedBytes);
     summary.cdrBytesTotal += static_cast<long long>(s.cdrBytes);
     if (s.informed) {
-      ++summary.messages;
+      summary.messages += std::max<int>(1, static_cast<int>(s.abstractions.size()));
       encoder.push_back(s.encoderMs);
     }
     decoder.push_back(s.decoderMs);

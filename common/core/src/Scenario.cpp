@@ -104,17 +104,87 @@ std::vector<Cell> lawnmowerPositions(const Cell& start, const LawnmowerPath& pat
   return positions;
 }
 
-void validateScenario(const Scenario& s, const GridMap& map, const Codebook& codebook) {
+namespace {
+
+void validateActor(const Scenario& s, const GridMap& map, const ActorParams& actor) {
   const GridShape& grid = map.shape();
-  requireOnMap(s, grid, s.actor.start, "actor.start");
-  requireOnMap(s, grid, s.actor.goal, "actor.goal");
-  requireOnMap(s, grid, s.sensor.start, "sensor.start");
-  requireWindow(s, grid, s.actor.window, "actor.window");
-  requireWindow(s, grid, s.sensor.window, "sensor.window");
-  if (s.sensor.window.rows != codebook.window().rows || s.sensor.window.cols != codebook.window().cols)
-    reject(s, "sensor.window", "must equal the codebook's window " + std::to_string(codebook.window().rows) + " x " +
-                                   std::to_string(codebook.window().cols) + " (" + s.templatesFile + ")");
-  requirePositive(s, s.actor.noiseVariance, "actor.noise_variance");
+  const std::string& k = actor.key;
+  requireOnMap(s, grid, actor.start, k + ".start");
+  requireOnMap(s, grid, actor.goal, k + ".goal");
+  requireWindow(s, grid, actor.window, k + ".window");
+  requirePositive(s, actor.noiseVariance, k + ".noise_variance");
+  if (actor.maxSteps < 0) reject(s, k + ".max_steps", "must be >= 0 (0: 4 * (rows + cols))");
+  if (map.at(actor.start) > s.planner.epsilon)
+    reject(s, k + ".start", toString(actor.start) + " is impassable (x = " + formatNumber(map.at(actor.start)) +
+                                " > planner.epsilon)");
+  if (map.at(actor.goal) > s.planner.epsilon)
+    reject(s, k + ".goal", toString(actor.goal) + " is impassable (x = " + formatNumber(map.at(actor.goal)) +
+                               " > planner.epsilon)");
+}
+
+void validateSensor(const Scenario& s, const GridMap& map, const SensorParams& sensor, const Codebook& codebook) {
+  const GridShape& grid = map.shape();
+  const std::string& k = sensor.key;
+  requireOnMap(s, grid, sensor.start, k + ".start");
+  requireWindow(s, grid, sensor.window, k + ".window");
+  if (sensor.window.rows != codebook.window().rows || sensor.window.cols != codebook.window().cols)
+    reject(s, k + ".window", "must equal the codebook's window " + std::to_string(codebook.window().rows) + " x " +
+                                 std::to_string(codebook.window().cols) + " (" + sensor.templatesFile + ")");
+  codebook.checkIndexBits(s.bits.index, s.sourceFile + " (bits.index, codebook " + sensor.templatesFile + ")");
+  if (codebook.fullResolutionIndex() < 0)
+    reject(s, k == "sensor" ? "templates" : k + ".templates",
+           "codebook " + sensor.templatesFile + " needs a full-resolution template (all '#') for FI");
+  if (sensor.horizon < 0) reject(s, k + ".horizon", "must be >= 0");
+  const LawnmowerPath& p = sensor.path;
+  if (p.laneLength < 1) reject(s, k + ".path.lane_length", "must be >= 1");
+  if (p.laneSpacing < 1) reject(s, k + ".path.lane_spacing", "must be >= 1");
+  const Cell lane = stepOf(p.laneDirection, k + ".path.lane_direction", s.sourceFile);
+  const Cell shift = stepOf(p.shiftDirection, k + ".path.shift_direction", s.sourceFile);
+  if (lane.row * shift.row + lane.col * shift.col != 0)
+    reject(s, k + ".path.shift_direction", "must be perpendicular to " + k + ".path.lane_direction");
+  // The lawnmower path never visits a cell twice (between lanes it only moves on along
+  // shift_direction), so a horizon beyond rows * cols leaves the map. Checked first because the
+  // positions below are computed for the whole horizon (sensor.horizon=2^31-1 asked for 16 GB).
+  const long long cells = static_cast<long long>(grid.rows) * grid.cols;
+  if (sensor.horizon > cells)
+    reject(s, k + ".horizon", "must be <= rows * cols = " + std::to_string(cells) +
+                                  " (a longer lawnmower path leaves the map)");
+  const std::vector<Cell> positions = lawnmowerPositions(sensor.start, p, sensor.horizon);
+  for (std::size_t t = 0; t < positions.size(); ++t) {
+    if (!grid.contains(positions[t]))
+      reject(s, k + ".path", "leaves the map at step " + std::to_string(t) + " (" + toString(positions[t]) + "); shorten " +
+                                 k + ".horizon or change the pattern");
+  }
+}
+
+template <typename Robot>
+void validateTeamList(const Scenario& s, const std::vector<Robot>& robots, const char* kind) {
+  if (robots.empty()) reject(s, std::string(kind) + "s", std::string("must list at least one ") + kind);
+  if (robots.size() > static_cast<std::size_t>(kMaxRobotsPerKind))
+    reject(s, std::string(kind) + "s", "lists " + std::to_string(robots.size()) + " robots; at most " +
+                                           std::to_string(kMaxRobotsPerKind) + " are supported");
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].id.empty() || robots[i].id.size() > 32 ||
+        robots[i].id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+      reject(s, robots[i].key + ".id", "must be 1..32 letters, digits, '-' or '_', got '" + robots[i].id + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (robots[j].id == robots[i].id)
+        reject(s, robots[i].key + ".id", "'" + robots[i].id + "' is also the id of " + robots[j].key);
+  }
+}
+
+}  // namespace
+
+void validateScenario(const Scenario& s, const GridMap& map, const std::vector<Codebook>& codebooks) {
+  validateTeamList(s, s.actors, "actor");
+  validateTeamList(s, s.sensors, "sensor");
+  for (const ActorParams& a : s.actors)
+    for (const SensorParams& b : s.sensors)
+      if (a.id == b.id) reject(s, b.key + ".id", "'" + b.id + "' is also the id of " + a.key);
+  if (codebooks.size() != s.sensors.size())
+    throw std::logic_error("validateScenario: " + std::to_string(codebooks.size()) + " codebooks for " +
+                           std::to_string(s.sensors.size()) + " Sensors");
+  for (const ActorParams& actor : s.actors) validateActor(s, map, actor);
   requirePositive(s, s.channel.noiseVariance, "channel.noise_variance");
   requirePositive(s, s.channel.timeoutSeconds, "channel.timeout");
   requirePositive(s, s.channel.resendSeconds, "channel.resend");
@@ -126,8 +196,6 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
     reject(s, "encoder.max_interval", "must be in 1..1000, got " + std::to_string(s.encoder.maxInterval));
   if (!(s.encoder.messageBits >= 0.0 && s.encoder.messageBits <= 1e9))
     reject(s, "encoder.message_bits", "must be in 0..1e9 bits");
-  if (s.actor.maxSteps < 0) reject(s, "actor.max_steps", "must be >= 0 (0: 4 * (rows + cols))");
-  if (s.sensor.horizon < 0) reject(s, "sensor.horizon", "must be >= 0");
   if (!(s.priorMean >= 0.0 && s.priorMean <= 1.0)) reject(s, "prior.mean", "must be in [0, 1]");
   if (!(s.planner.epsilon > s.priorMean && s.planner.epsilon <= 1.0))
     reject(s, "planner.epsilon", "must satisfy prior.mean < epsilon <= 1 (prior.mean = " + formatNumber(s.priorMean) +
@@ -136,35 +204,7 @@ void validateScenario(const Scenario& s, const GridMap& map, const Codebook& cod
   if (s.bits.value < 1 || s.bits.value > 16) reject(s, "bits.value", "must be in [1, 16]");
   // Errors name the scenario file: bits.index is its key (found by tests/fuzz/scenario_yaml).
   if (s.bits.index < 0 || s.bits.index > 16) reject(s, "bits.index", "must be in [0, 16], got " + std::to_string(s.bits.index));
-  codebook.checkIndexBits(s.bits.index, s.sourceFile + " (bits.index, codebook " + s.templatesFile + ")");
-  if (codebook.fullResolutionIndex() < 0)
-    reject(s, "templates", "codebook " + s.templatesFile + " needs a full-resolution template (all '#') for FI");
-  if (map.at(s.actor.start) > s.planner.epsilon)
-    reject(s, "actor.start", toString(s.actor.start) + " is impassable (x = " + formatNumber(map.at(s.actor.start)) +
-                                 " > planner.epsilon)");
-  if (map.at(s.actor.goal) > s.planner.epsilon)
-    reject(s, "actor.goal", toString(s.actor.goal) + " is impassable (x = " + formatNumber(map.at(s.actor.goal)) +
-                                " > planner.epsilon)");
-  const LawnmowerPath& p = s.sensor.path;
-  if (p.laneLength < 1) reject(s, "sensor.path.lane_length", "must be >= 1");
-  if (p.laneSpacing < 1) reject(s, "sensor.path.lane_spacing", "must be >= 1");
-  const Cell lane = stepOf(p.laneDirection, "sensor.path.lane_direction", s.sourceFile);
-  const Cell shift = stepOf(p.shiftDirection, "sensor.path.shift_direction", s.sourceFile);
-  if (lane.row * shift.row + lane.col * shift.col != 0)
-    reject(s, "sensor.path.shift_direction", "must be perpendicular to sensor.path.lane_direction");
-  // The lawnmower path never visits a cell twice (between lanes it only moves on along
-  // shift_direction), so a horizon beyond rows * cols leaves the map. Checked first because the
-  // positions below are computed for the whole horizon (sensor.horizon=2^31-1 asked for 16 GB).
-  const long long cells = static_cast<long long>(grid.rows) * grid.cols;
-  if (s.sensor.horizon > cells)
-    reject(s, "sensor.horizon", "must be <= rows * cols = " + std::to_string(cells) +
-                                    " (a longer lawnmower path leaves the map)");
-  const std::vector<Cell> positions = lawnmowerPositions(s.sensor.start, p, s.sensor.horizon);
-  for (std::size_t t = 0; t < positions.size(); ++t) {
-    if (!grid.contains(positions[t]))
-      reject(s, "sensor.path", "leaves the map at step " + std::to_string(t) + " (" + toString(positions[t]) +
-                                   "); shorten sensor.horizon or change the pattern");
-  }
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) validateSensor(s, map, s.sensors[i], codebooks[i]);
 }
 
 }  // namespace mapcomm

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "mapcomm/core/BitPacking.hpp"
+#include "mapcomm/core/PayloadCoding.hpp"
+#include "mapcomm/core/PlanCoding.hpp"
 #include "mapcomm/core/Elapsed.hpp"
 #include "mapcomm/core/RandomStreams.hpp"
 #include "mapcomm/core/WireAwareEncoder.hpp"
@@ -13,76 +15,132 @@
 
 namespace mapcomm {
 
-SensorAgent::SensorAgent(const Scenario& scenario, const GridMap& truth, const Codebook& codebook, Framework framework,
-                         std::uint64_t seed)
+SensorAgent::ActorLinkState::ActorLinkState(const GridShape& grid, double priorMean, MapEstimator::Factorisation factorisation,
+                                            std::uint64_t noiseSeed)
+    : mirror(grid, priorMean, factorisation),
+      noise(noiseSeed),
+      actorReadings(static_cast<std::size_t>(grid.cellCount()), 0),
+      mirroredReadings(static_cast<std::size_t>(grid.cellCount()), 0) {}
+
+SensorAgent::SensorAgent(const Scenario& scenario, const GridMap& truth, const std::vector<const Codebook*>& codebooks,
+                         Framework framework, std::uint64_t seed, std::size_t sensor)
     : scenario_(scenario),
       truth_(truth),
-      codebook_(codebook),
+      codebooks_(codebooks),
+      index_(sensor),
+      params_(scenario.sensors.at(sensor)),
+      codebook_(*codebooks.at(sensor)),
       framework_(framework),
       quantizer_(scenario.bits.value),
-      mirror_(truth.shape(), scenario.priorMean, kalmanFactorisation(scenario.decoder)),
       pathConverter_(truth.shape(), scenario.encoder.sigma),
       sensed_(truth.shape()),
-      noise_(streamSeed(seed, StreamPurpose::ChannelNoise)),
-      positions_(lawnmowerPositions(scenario.sensor.start, scenario.sensor.path, scenario.sensor.horizon)),
-      actorReadings_(static_cast<std::size_t>(truth.shape().cellCount()), 0),
-      mirroredReadings_(static_cast<std::size_t>(truth.shape().cellCount()), 0) {
+      positions_(lawnmowerPositions(params_.start, params_.path, params_.horizon)) {
   if (framework == Framework::Uninformed) throw std::invalid_argument("the U framework runs no Sensor");
+  if (codebooks.size() != scenario.sensors.size())
+    throw std::invalid_argument("a Sensor needs every Sensor's codebook (" + std::to_string(scenario.sensors.size()) + "), got " +
+                                std::to_string(codebooks.size()));
+  if (scenario.sensors.size() > 1)
+    for (const SensorParams& peer : scenario.sensors) teamPositions_.push_back(lawnmowerPositions(peer.start, peer.path, peer.horizon));
+  actors_.reserve(scenario.actors.size());
+  for (std::size_t a = 0; a < scenario.actors.size(); ++a)
+    actors_.emplace_back(truth.shape(), scenario.priorMean, kalmanFactorisation(scenario.decoder),
+                         streamSeed(seed, StreamPurpose::ChannelNoise, static_cast<std::uint32_t>(sensor), static_cast<std::uint32_t>(a)));
 }
 
-std::optional<Rejection> SensorAgent::decodePlan(const PlanFrame& frame, PlanPacket& out) const {
-  const auto lookup = [this](std::uint32_t step) -> const std::vector<Cell>* {
-    const auto it = answeredPaths_.find(step);
-    return it == answeredPaths_.end() ? nullptr : &it->second;
+std::optional<Rejection> SensorAgent::decodePlan(const PlanFrame& frame, PlanPacket& out, std::size_t actor) const {
+  const ActorLinkState& link = actors_.at(actor);
+  const auto lookup = [&link](std::uint32_t step) -> const std::vector<Cell>* {
+    const auto it = link.answeredPaths.find(step);
+    return it == link.answeredPaths.end() ? nullptr : &it->second;
   };
-  return decodePlanBody(frame, truth_.shape(), lookup, out, framework_ == Framework::WireAware);
+  if (auto problem = decodePlanBody(frame, truth_.shape(), lookup, out, framework_ == Framework::WireAware,
+                                    static_cast<int>(scenario_.sensors.size())))
+    return problem;
+  for (const AppliedAbstraction& other : out.others)
+    if (other.sensor == index_) return Rejection{"plan " + std::to_string(frame.step) + ": lists this Sensor's own abstraction as another's"};
+  return std::nullopt;
 }
 
-void SensorAgent::applyAcknowledged(std::uint32_t planStep, const std::optional<std::uint32_t>& ackedStep) {
+std::optional<AppliedAbstraction> SensorAgent::missingPeerAbstraction(const PlanPacket& plan, std::size_t actor) const {
+  const ActorLinkState& link = actors_.at(actor);
+  for (const AppliedAbstraction& other : plan.others) {
+    if (std::find(link.peersApplied.begin(), link.peersApplied.end(), other) != link.peersApplied.end()) continue;
+    if (!peers_ || !peers_(other.sensor, static_cast<std::uint32_t>(actor), other.step)) return other;
+  }
+  return std::nullopt;
+}
+
+void SensorAgent::applyAcknowledged(ActorLinkState& link, std::uint32_t planStep, const std::optional<std::uint32_t>& ackedStep) {
   // Stop-and-wait (docs/protocol.md): the Actor applies an abstraction only at its own step, so of
   // the abstractions sent before this plan it applied exactly the acknowledged one, if any.
   if (ackedStep) {
-    const auto it = sent_.find(*ackedStep);
-    if (it != sent_.end()) {
+    const auto it = link.sent.find(*ackedStep);
+    if (it != link.sent.end()) {
       const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
       for (std::size_t i = 0; i < it->second.rows.size(); ++i)
-        mirror_.addAverage(it->second.rows[i].cells, it->second.values[i], variance);
+        link.mirror.addAverage(it->second.rows[i].cells, it->second.values[i], variance);
     }
-    answeredPaths_.erase(answeredPaths_.begin(), answeredPaths_.lower_bound(*ackedStep));
+    link.answeredPaths.erase(link.answeredPaths.begin(), link.answeredPaths.lower_bound(*ackedStep));
   }
-  sent_.erase(sent_.begin(), sent_.lower_bound(planStep));
+  link.sent.erase(link.sent.begin(), link.sent.lower_bound(planStep));
 }
 
-void SensorAgent::addActorOverlap(const std::vector<int>& cells) {
+void SensorAgent::applyPeers(ActorLinkState& link, const std::vector<AppliedAbstraction>& others, std::size_t actor) {
+  // The other Sensors' abstractions the Actor applied, decoded as the Actor decoded them. A plan
+  // resent after a lost answer lists them again: each enters the mirror once.
+  const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
+  for (const AppliedAbstraction& other : others) {
+    if (std::find(link.peersApplied.begin(), link.peersApplied.end(), other) != link.peersApplied.end()) continue;
+    const AbstractionPacket* packet = peers_ ? peers_(other.sensor, static_cast<std::uint32_t>(actor), other.step) : nullptr;
+    if (!packet)
+      throw std::logic_error("Sensor " + params_.id + ": the abstraction of Sensor " + std::to_string(other.sensor) + " for step " +
+                             std::to_string(other.step) + " is missing (check missingPeerAbstraction first)");
+    const std::vector<Cell>& peerPositions = teamPositions_.at(other.sensor);
+    if (other.step >= peerPositions.size())
+      throw std::logic_error("Sensor " + params_.id + ": another Sensor's abstraction beyond its horizon");
+    DecodedAbstraction decoded;
+    if (auto problem = decodeAbstraction(*packet, peerPositions[other.step], truth_.shape(), *codebooks_.at(other.sensor), framework_,
+                                         scenario_.bits, decoded))
+      throw std::logic_error("Sensor " + params_.id + ": another Sensor's abstraction does not decode: " + problem->reason);
+    for (std::size_t i = 0; i < decoded.rows.size(); ++i)
+      link.mirror.addAverage(decoded.rows[i].cells, quantizer_.decode(decoded.codes[i]), variance);
+    link.peersApplied.push_back(other);
+  }
+}
+
+void SensorAgent::addActorOverlap(ActorLinkState& link, const std::vector<int>& cells, double actorNoiseVariance) {
   // The Actor's readings of cells the Sensor has sensed, simulated with v = 0 and V^A.
   for (int j : cells) {
     const std::size_t js = static_cast<std::size_t>(j);
-    const int missing = actorReadings_[js] - mirroredReadings_[js];
+    const int missing = link.actorReadings[js] - link.mirroredReadings[js];
     if (missing <= 0 || !sensed_.sensed[js]) continue;
-    mirror_.addDirect(j, sensed_.values[js], scenario_.actor.noiseVariance, missing);
-    mirroredReadings_[js] = actorReadings_[js];
+    link.mirror.addDirect(j, sensed_.values[js], actorNoiseVariance, missing);
+    link.mirroredReadings[js] = link.actorReadings[js];
   }
 }
 
-AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
+AbstractionPacket SensorAgent::respond(const PlanPacket& plan, std::size_t actor) {
+  ActorLinkState& link = actors_.at(actor);
+  const ActorParams& actorParams = scenario_.actors.at(actor);
   const GridShape& grid = truth_.shape();
   const auto start = SteadyClock::now();
-  applyAcknowledged(plan.step, plan.ackedStep);
-  answeredPaths_[plan.step] = plan.path;
+  applyAcknowledged(link, plan.step, plan.ackedStep);
+  applyPeers(link, plan.others, actor);
+  link.answeredPaths[plan.step] = plan.path;
   // The Actor's readings since the last exchange (ASW: along its trail), then the Sensor's own
   // windows since then (it kept measuring), in step order.
   auto addActorReadings = [&](const Cell& at) {
-    const std::vector<int> actorCells = windowCells(grid, scenario_.actor.window, at);
-    for (int j : actorCells) ++actorReadings_[static_cast<std::size_t>(j)];
-    addActorOverlap(actorCells);
+    const std::vector<int> actorCells = windowCells(grid, actorParams.window, at);
+    for (int j : actorCells) ++link.actorReadings[static_cast<std::size_t>(j)];
+    addActorOverlap(link, actorCells, actorParams.noiseVariance);
   };
   for (const Cell& at : plan.trail) addActorReadings(at);
   addActorReadings(plan.actorPosition);
-  const std::uint32_t firstUnsensed = lastExchange_ ? *lastExchange_ + 1 : 0;
+  const std::uint32_t firstUnsensed = link.lastExchange ? *link.lastExchange + 1 : 0;
   for (std::uint32_t s = firstUnsensed; s <= plan.step; ++s) {
     const std::vector<int> sensorCells = windowCells(grid, codebook_.window(), positions_.at(s));
     for (int j : sensorCells) sensed_.sense(j, truth_.at(j));  // noise-free perception
-    addActorOverlap(sensorCells);
+    addActorOverlap(link, sensorCells, actorParams.noiseVariance);
   }
   const Cell here = positions_.at(plan.step);
 
@@ -96,7 +154,7 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
     const auto weight = [this](int cell) { return pathConverter_.weight(cell); };
     const double variance = scenario_.channel.noiseVariance + quantizer_.variance();
     EncoderChoice choice =
-        selectAbstraction(mirror_, sensed_, weight, codebook_, here, variance, scenario_.encoder.lambdaPerCell);
+        selectAbstraction(link.mirror, sensed_, weight, codebook_, here, variance, scenario_.encoder.lambdaPerCell);
     theta = choice.theta;
     if (framework_ == Framework::WireAware) {
       // The next exchange comes before the horizon T^S (the Actor says farewell at T^S).
@@ -117,15 +175,15 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   std::vector<std::uint32_t> codes;
   codes.reserve(exact.size());
   for (double value : exact) {
-    codes.push_back(quantizer_.encode(value + noise(noise_)));
+    codes.push_back(quantizer_.encode(value + noise(link.noise)));
     sent.values.push_back(quantizer_.decode(codes.back()));
   }
   AbstractionPacket packet;
   packet.step = plan.step;
   packet.payload = encodePayload(theta, codes, framework_, scenario_.bits, interval);
-  sent_[plan.step] = std::move(sent);
-  lastExchange_ = plan.step;
-  nextExchange_ = plan.step + static_cast<std::uint32_t>(interval);
+  link.sent[plan.step] = std::move(sent);
+  link.lastExchange = plan.step;
+  link.nextExchange = plan.step + static_cast<std::uint32_t>(interval);
   lastTheta_ = theta;
   lastEncoderMs_ = millisecondsSince(start);
   return packet;

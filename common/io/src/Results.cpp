@@ -59,7 +59,7 @@ std::string runSourceJson(const RunOutput& output) {
     // For pictures drawn outside C++ (scripts/report's Fig. 4): what the result files lack.
     j["map_file"] = scenario.mapFile;
     j["prior_mean"] = scenario.priorMean;
-    j["sensor_window"] = {scenario.sensor.window.rows, scenario.sensor.window.cols};
+    j["sensor_window"] = {scenario.sensors.front().window.rows, scenario.sensors.front().window.cols};
   }
   return j.dump(2) + "\n";
 }

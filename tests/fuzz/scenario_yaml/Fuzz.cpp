@@ -70,10 +70,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const mapcomm::Scenario& s = loaded.scenario;
   const mapcomm::GridShape& grid = loaded.map.shape();
-  FUZZ_CHECK(grid.contains(s.actor.start) && grid.contains(s.actor.goal) && grid.contains(s.sensor.start));
-  FUZZ_CHECK(s.sensor.window.rows == loaded.codebook.window().rows && s.sensor.window.cols == loaded.codebook.window().cols);
+  FUZZ_CHECK(grid.contains(s.actors.front().start) && grid.contains(s.actors.front().goal) && grid.contains(s.sensors.front().start));
+  FUZZ_CHECK(s.sensors.front().window.rows == loaded.codebook().window().rows && s.sensors.front().window.cols == loaded.codebook().window().cols);
   FUZZ_CHECK(s.bits.value >= 1 && s.bits.value <= 16);
-  FUZZ_CHECK(loaded.codebook.fullResolutionIndex() >= 0);
+  FUZZ_CHECK(loaded.codebook().fullResolutionIndex() >= 0);
   FUZZ_CHECK(mapcomm::io::loadScenario(path, overrides).hash == loaded.hash);
   mapcomm::fuzz::markAccepted();
   return 0;

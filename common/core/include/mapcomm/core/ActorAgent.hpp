@@ -43,11 +43,13 @@ namespace mapcomm {
 
 class ActorAgent {
  public:
-  /// `codebook` may be null only for Framework::Uninformed. `truth` is the map the Actor's
-  /// sensor reads (with noise); it is never used for estimation otherwise.
-  /// `decoderFactory` builds the Actor's decoder (default: the exact Kalman decoder).
-  ActorAgent(const Scenario& scenario, const GridMap& truth, const Codebook* codebook, Framework framework,
-             std::uint64_t seed, const DecoderFactory& decoderFactory = kalmanDecoderFactory());
+  /// Actor `actor` of the scenario's team. `codebooks[i]` is Sensor i's codebook (one per
+  /// Sensor; may be empty only for Framework::Uninformed); they and `scenario` outlive the agent.
+  /// `truth` is the map the Actor's sensor reads (with noise); it is never used for estimation
+  /// otherwise. `decoderFactory` builds the Actor's decoder (default: the exact Kalman decoder).
+  ActorAgent(const Scenario& scenario, const GridMap& truth, const std::vector<const Codebook*>& codebooks,
+             Framework framework, std::uint64_t seed, std::size_t actor = 0,
+             const DecoderFactory& decoderFactory = kalmanDecoderFactory());
 
   Framework framework() const { return framework_; }
   bool done() const { return done_; }
@@ -97,7 +99,7 @@ class ActorAgent {
  private:
   const Scenario& scenario_;
   const GridMap& truth_;
-  const Codebook* codebook_;
+  const ActorParams& params_;
   Framework framework_;
   Quantizer quantizer_;
   std::unique_ptr<MapDecoder> decoder_;
@@ -113,12 +115,18 @@ class ActorAgent {
   // The Actor's side of its exchanges with one Sensor (docs/protocol.md): what the next plan to
   // it acknowledges and is delta-coded against, and when the next exchange is due.
   struct SensorLinkState {
+    const Codebook* codebook = nullptr;        // the Sensor's
     std::vector<Cell> positions;               // p^S_0 .. p^S_{T^S-1} (the Sensor's known path)
     std::optional<std::uint32_t> lastApplied;  // step of the last abstraction applied from it
     std::vector<Cell> lastAppliedPlanPath;     // the path of the plan that abstraction answered
     std::uint32_t nextExchange = 0;            // ASW: the step of the next exchange
     std::vector<Cell> trail;                   // ASW: positions at the steps since the last exchange
     std::vector<Cell> stepTrail;               // ASW: the trail this step's plan carries
+    // A team: the other Sensors' abstractions applied since the last exchange with this Sensor
+    // that it acknowledged (its abstraction of that exchange was applied), in the order applied,
+    // and how many of them this step's plan carries.
+    std::vector<AppliedAbstraction> others;
+    std::size_t stepOthers = 0;
   };
   std::vector<SensorLinkState> links_;    // one per Sensor, in the scenario's order
   std::vector<int> traversed_;

@@ -29,6 +29,13 @@ struct AbstractionPacket {
 /// the payload (idl/mapcomm.idl). tests/transport/WireCodecTest checks it against the serializer.
 constexpr std::size_t abstractionCdrBytes(std::size_t packedBytes) { return 16 + packedBytes; }
 
+/// One abstraction an Actor applied: the Sensor (its index in the scenario) and the step.
+struct AppliedAbstraction {
+  std::uint32_t sensor = 0;
+  std::uint32_t step = 0;
+  bool operator==(const AppliedAbstraction& o) const { return sensor == o.sensor && step == o.step; }
+};
+
 /// Actor -> Sensor at step t: the Actor's position p^A_t, its previous plan pi*_{t-1} and the
 /// acknowledgement of the last abstraction it applied.
 struct PlanPacket {
@@ -40,6 +47,10 @@ struct PlanPacket {
   // ASW only: the Actor's positions at the steps since the previous exchange, before this one
   // (p^A_{t'+1} .. p^A_{t-1}), so that the Sensor's mirror holds the Actor's readings there.
   std::vector<Cell> trail;
+  // A team only: the other Sensors' abstractions the Actor applied since its last exchange with
+  // this Sensor that this Sensor acknowledged, in the order applied, so that this Sensor's
+  // mirror holds them too (docs/protocol.md, "Teams").
+  std::vector<AppliedAbstraction> others;
 };
 
 /// The plan as it travels: its step and its bit-packed body (PlanCoding.hpp).

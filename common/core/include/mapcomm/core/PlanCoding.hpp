@@ -18,9 +18,11 @@ namespace mapcomm {
 /// the delta coding is chosen. Preconditions (std::invalid_argument): the path starts at the actor
 /// position and is 4-connected, every cell is on `grid`, ackedStep < step.
 /// `withTrail` (ASW) appends plan.trail; each trail cell must be the next one's cell or a 4-neighbour,
-/// the last one the actor position's.
+/// the last one the actor position's. `teamSensors` > 1 (a team) appends plan.others: each entry's
+/// sensor < teamSensors and step < plan.step; with 1 (a pair) plan.others must be empty and the
+/// body is the pair protocol's, bit for bit.
 std::vector<std::uint8_t> encodePlanBody(const PlanPacket& plan, const std::vector<Cell>* reference,
-                                         const GridShape& grid, bool withTrail = false);
+                                         const GridShape& grid, bool withTrail = false, int teamSensors = 1);
 
 /// Looks up the path of the plan of a step (null if this side does not hold it).
 using PlanReferenceLookup = std::function<const std::vector<Cell>*(std::uint32_t step)>;
@@ -31,7 +33,7 @@ using PlanReferenceLookup = std::function<const std::vector<Cell>*(std::uint32_t
 /// spliced path that is not 4-connected.
 std::optional<Rejection> decodePlanBody(const PlanFrame& frame, const GridShape& grid,
                                         const PlanReferenceLookup& referenceFor, PlanPacket& out,
-                                        bool withTrail = false);
+                                        bool withTrail = false, int teamSensors = 1);
 
 /// Move codes (2 bits): the step from `from` to the 4-neighbour `to`.
 enum class Move : std::uint8_t { Up = 0, Down = 1, Left = 2, Right = 3 };

@@ -19,6 +19,8 @@ struct PlanReply {
     Bye,     // the Actor's finished plan: send `packet`, the empty "bye"
     Ignore,  // a plan after the finished one: nothing to send
     Reject,  // malformed, stale or beyond the horizon: `reason` says why; nothing changed
+    Wait,    // a new plan listing another Sensor's abstraction this side lacks (`missing`): answer
+             // it once that abstraction is here (the Actor resends the plan meanwhile)
   };
   Kind kind = Kind::Ignore;
   AbstractionPacket packet;
@@ -27,12 +29,14 @@ struct PlanReply {
   bool firstBye = false;   // Bye: the first finished plan (later ones are its resends)
   bool joined = false;     // Answer: the Actor went on without this Sensor; answered from its step
   std::uint32_t expected = 0;  // Answer, Reject: the step this Sensor expected
+  AppliedAbstraction missing;  // Wait
 };
 
 class PlanResponder {
  public:
-  /// Precondition: `sensor` outlives the responder and is driven only through it.
-  explicit PlanResponder(SensorAgent& sensor) : sensor_(sensor) {}
+  /// The exchanges of `sensor` with Actor `actor`. Precondition: `sensor` outlives the responder
+  /// and is driven for this Actor only through it.
+  explicit PlanResponder(SensorAgent& sensor, std::size_t actor = 0) : sensor_(sensor), actor_(actor) {}
 
   /// Decodes and classifies one plan frame; answers a new plan through SensorAgent::respond.
   PlanReply handle(const PlanFrame& frame);
@@ -44,6 +48,7 @@ class PlanResponder {
 
  private:
   SensorAgent& sensor_;
+  std::size_t actor_;
   std::optional<AbstractionPacket> answered_;
   bool actorFinished_ = false;
 };

@@ -32,7 +32,13 @@ struct LawnmowerPath {
 /// Positions p^S_0 .. p^S_{count-1} of the path from `start` (may leave the map: validate).
 std::vector<Cell> lawnmowerPositions(const Cell& start, const LawnmowerPath& path, int count);
 
+/// At most this many robots of each kind in one mission (the default DDS profile's static
+/// discovery names one participant per robot).
+inline constexpr int kMaxRobotsPerKind = 8;
+
 struct ActorParams {
+  std::string id = "actor-0";  // unique in the scenario; default actor-<index>
+  std::string key = "actor";   // where it came from, for messages: "actor" or "actors.<index>"
   Cell start;
   Cell goal;
   WindowShape window{11, 11};
@@ -42,10 +48,13 @@ struct ActorParams {
 };
 
 struct SensorParams {
+  std::string id = "sensor-0";  // unique in the scenario; default sensor-<index>
+  std::string key = "sensor";   // where it came from, for messages: "sensor" or "sensors.<index>"
   Cell start;
-  WindowShape window{15, 15};  // must equal the codebook's window
+  WindowShape window{15, 15};  // must equal its codebook's window
   int horizon = 180;           // T^S: the Sensor sends at steps 0 .. horizon-1
   LawnmowerPath path;
+  std::string templatesFile;   // its codebook (resolved path); default the scenario's `templates`
 };
 
 struct ChannelParams {
@@ -77,8 +86,10 @@ struct Scenario {
   std::string sourceFile;    // for error messages
   std::string mapFile;       // resolved path
   std::string templatesFile; // resolved path
-  ActorParams actor;
-  SensorParams sensor;
+  // The team, in the scenario's order (the order abstractions are applied in within a step).
+  // `actor:` / `sensor:` in a file mean a one-item list.
+  std::vector<ActorParams> actors{ActorParams{}};
+  std::vector<SensorParams> sensors{SensorParams{}};
   ChannelParams channel;
   PlannerParams planner;
   double priorMean = 0.2;    // x_hat_0, prior variance 1
@@ -86,13 +97,17 @@ struct Scenario {
   BitParams bits;
   DecoderKind decoder = DecoderKind::Kalman;
 
-  int maxSteps(const GridShape& grid) const {
-    return actor.maxSteps > 0 ? actor.maxSteps : 4 * (grid.rows + grid.cols);
+  /// The step limit of Actor `actor`.
+  int maxSteps(const GridShape& grid, std::size_t actor = 0) const {
+    const int limit = actors.at(actor).maxSteps;
+    return limit > 0 ? limit : 4 * (grid.rows + grid.cols);
   }
+  /// One Actor and one Sensor: the paper's mission, whose outputs keep their one-robot layout.
+  bool isPair() const { return actors.size() == 1 && sensors.size() == 1; }
 };
 
-/// Validates the scenario against its map and codebook; throws std::invalid_argument naming the
-/// file, the key and the allowed range.
-void validateScenario(const Scenario& scenario, const GridMap& map, const Codebook& codebook);
+/// Validates the scenario against its map and its Sensors' codebooks (`codebooks[i]` is Sensor
+/// i's); throws std::invalid_argument naming the file, the key and the allowed range.
+void validateScenario(const Scenario& scenario, const GridMap& map, const std::vector<Codebook>& codebooks);
 
 }  // namespace mapcomm

@@ -13,7 +13,8 @@ namespace mapcomm::io {
 struct LoadedScenario {
   Scenario scenario;
   GridMap map;
-  Codebook codebook;
+  std::vector<Codebook> codebooks;  // one per Sensor, in scenario.sensors' order
+  const Codebook& codebook(std::size_t sensor = 0) const { return codebooks.at(sensor); }
   /// FNV-1a 64 of the effective scenario (after overrides), the map's values and the codebook
   /// text: both robots compare it in the session handshake.
   std::uint64_t hash = 0;
