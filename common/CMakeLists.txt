@@ -22,7 +22,8 @@ add_library(mapcomm_core
 target_include_directories(mapcomm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 
-# Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json).
+# Adapters to files: YAML scenarios, map images, result files (OpenCV, yaml-cpp, nlohmann-json),
+# and the project's digest (SHA-256 from OpenSSL's libcrypto).
 add_library(mapcomm_io
   io/src/Files.cpp
   io/src/Journal.cpp
@@ -32,10 +33,12 @@ add_library(mapcomm_io
   io/src/RunPicture.cpp
   io/src/RunReport.cpp
   io/src/ScenarioLoader.cpp
+  io/src/Sha256.cpp
 )
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 find_package(ZLIB REQUIRED)  # CRC-32 of the journal's records
-target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)
+find_package(OpenSSL REQUIRED)  # SHA-256 (io/Sha256.hpp)
+target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB OpenSSL::Crypto)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qp/CMakeLists.txt)
   add_subdirectory(qp)

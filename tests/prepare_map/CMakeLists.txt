@@ -1,5 +1,5 @@
 # Tests of mapcomm-prepare-map: the inclination formula against a brute-force computation, the
-# area averaging, the SHA-256, and the built executable on small GeoTIFFs / PNGs written with GDAL.
+# area averaging, and the built executable on small GeoTIFFs / PNGs written with GDAL.
 add_executable(mapcomm_prepare_map_tests PrepareMapTest.cpp)
 target_link_libraries(mapcomm_prepare_map_tests PRIVATE mapcomm_prepare_map_lib mapcomm_io mapcomm_core GTest::gtest_main)
 target_compile_definitions(mapcomm_prepare_map_tests PRIVATE

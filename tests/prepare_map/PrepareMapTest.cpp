@@ -1,7 +1,6 @@
 // Tests of mapcomm-prepare-map.
 //  - Inclination: the formula against a brute-force computation on random grids (whole grid,
 //    windows with neighbours from the surrounding DEM, nodata neighbours, area averaging).
-//  - SHA-256 against the FIPS 180-4 / NIST test vectors.
 //  - The built executable (MAPCOMM_PREPARE_MAP_EXE) on small GeoTIFFs and 16-bit PNGs written
 //    here with GDAL: output values, provenance, and every error path (exit code 2, no output).
 #include <gtest/gtest.h>
@@ -26,6 +25,7 @@
 #include "DemReader.hpp"
 #include "Inclination.hpp"
 #include "mapcomm/io/MapImage.hpp"
+#include "mapcomm/io/Sha256.hpp"
 
 namespace fs = std::filesystem;
 using namespace mapcomm::prepare_map;
@@ -236,17 +236,6 @@ TEST(PrepareMapInclination, ResampledWindowUsesNeighbourCellsOfTheSameLattice) {
   for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(n.map.values[i], x[i], 1e-12);
 }
 
-// --- SHA-256 ------------------------------------------------------------------------------------
-
-TEST(PrepareMapSha256, KnownVectors) {
-  EXPECT_EQ(sha256OfBytes(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(sha256OfBytes("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256OfBytes("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(sha256OfBytes(std::string(1000000, 'a')),
-            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
-}
-
 // --- the executable -----------------------------------------------------------------------------
 
 struct RunResult {
@@ -363,7 +352,7 @@ TEST_F(PrepareMapTool, WindowOfGeoTiffMatchesBruteForce) {
 
   const std::string provenance = readFile(path("map.png.provenance.yaml"));
   EXPECT_NE(provenance.find("file: \"dem.tif\""), std::string::npos) << provenance;
-  EXPECT_NE(provenance.find("sha256: \"" + sha256OfFile(dem) + "\""), std::string::npos) << provenance;
+  EXPECT_NE(provenance.find("sha256: \"" + mapcomm::io::toHex(mapcomm::io::sha256OfFile(dem)) + "\""), std::string::npos) << provenance;
   EXPECT_NE(provenance.find("  col: 2\n  row: 3\n  width: 6\n  height: 5\n"), std::string::npos) << provenance;
   EXPECT_NE(provenance.find("formula:"), std::string::npos);
   EXPECT_NE(provenance.find("min_z:"), std::string::npos);

@@ -48,11 +48,4 @@ class DemReader {
   std::unique_ptr<Impl> impl_;
 };
 
-/// SHA-256 of a file's bytes, lower-case hex (FIPS 180-4). Throws std::runtime_error if the file
-/// cannot be read.
-std::string sha256OfFile(const std::string& path);
-
-/// SHA-256 of a byte string, lower-case hex.
-std::string sha256OfBytes(const std::string& bytes);
-
 }  // namespace mapcomm::prepare_map

@@ -25,6 +25,7 @@
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/io/MapImage.hpp"
+#include "mapcomm/io/Sha256.hpp"
 
 #ifndef MAPCOMM_VERSION
 #define MAPCOMM_VERSION "unknown"
@@ -226,7 +227,7 @@ int prepare(const Options& options) {
   const bool resampled = cols != window.width || rows != window.height;
   mapcomm::io::MapProvenance provenance;
   provenance.source.file = demPath.filename().string();
-  if (fs::is_regular_file(demPath)) provenance.source.sha256 = sha256OfFile(options.dem);
+  if (fs::is_regular_file(demPath)) provenance.source.sha256 = mapcomm::io::toHex(mapcomm::io::sha256OfFile(options.dem));
   provenance.source.driver = dem->driverName();
   provenance.source.dataType = dem->dataTypeName();
   provenance.source.elevationUnit = dem->unitType().empty() ? "not stated in the file" : dem->unitType();

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
+#include "mapcomm/io/Sha256.hpp"
 
 namespace mapcomm::io {
 namespace {
@@ -240,11 +240,11 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   validateScenario(loaded.scenario, loaded.map, loaded.codebook);
 
   const auto hashStart = std::chrono::steady_clock::now();
-  Fnv1a hash;
+  Sha256 hash;
   hash.add(canonical(loaded.scenario));
-  hash.add(loaded.map.values().data(), loaded.map.values().size() * sizeof(double));
+  hash.add(loaded.map.values().data(), loaded.map.values().size() * sizeof(double));  // in memory order (little-endian)
   hash.add(readFile(s.templatesFile, "template codebook"));
-  loaded.hash = hash.value;
+  loaded.hash = leading64(hash.finish());
   const auto end = std::chrono::steady_clock::now();
   loaded.hashMs = std::chrono::duration<double, std::milli>(end - hashStart).count();
   loaded.loadMs = std::chrono::duration<double, std::milli>(end - loadStart).count();

@@ -14,8 +14,9 @@ struct LoadedScenario {
   Scenario scenario;
   GridMap map;
   Codebook codebook;
-  /// FNV-1a 64 of the effective scenario (after overrides), the map's values and the codebook
-  /// text: both robots compare it in the session handshake.
+  /// The first 64 bits of the SHA-256 (io::leading64) of the effective scenario (after
+  /// overrides), the map's values and the codebook text: both robots compare it in the session
+  /// handshake, a resume compares it with the journal's and mapcomm-replay with run.json's.
   std::uint64_t hash = 0;
   /// Wall time of loadScenario as a whole (YAML, map decoding, validation, hash) and of the
   /// hash alone, ms: diagnostics for large maps, logged by the programs.
