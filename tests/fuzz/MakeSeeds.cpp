@@ -149,6 +149,8 @@ void wireSeeds() {
   Bytes truncated = serialize<mapcomm::msg::HelloPubSubType>(mapcomm::transport::toWire(hello));
   truncated.resize(truncated.size() / 2);
   write("wire_hello", "truncated", truncated);
+  hello.role = "test";  // once accepted by every participant; refused since
+  write("wire_hello", "test-role", serialize<mapcomm::msg::HelloPubSubType>(mapcomm::transport::toWire(hello)));
 
   mapcomm::AbstractionPacket packet;
   packet.step = 3;

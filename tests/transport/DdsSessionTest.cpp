@@ -262,6 +262,34 @@ TEST_F(DdsSessionTest, MalformedHellosAreReportedAndConsumed) {
   EXPECT_NE(status.error.find("framework"), std::string::npos) << status.error;
 }
 
+// Nothing test-only is reachable from the network: a hello of the role "test" (which release
+// participants once accepted) that agrees on everything else and names the participant as its
+// partner is refused as malformed by the handshake of `role`, counted, and never paired with.
+// (One role per test: the default profile announces to participant ids 0 and 1 only.)
+void expectTestRoleHelloRefused(Role role) {
+  const Role other = role == Role::Actor ? Role::Sensor : Role::Actor;
+  DdsSession participant(role, loopbackConfig());
+  DdsSession injector(other, loopbackConfig());
+  ASSERT_TRUE(injector.waitForMatch(participant.participantKey(), within(kMatchTimeout)));
+  const HelloInfo mine = hello(toString(role));
+  HelloInfo test = hello(toString(other));  // same scenario hash, seed, framework and session
+  test.role = "test";
+  test.partnerNonce = mine.nonce;  // it has chosen us
+  DdsSessionTestAccess::writeRawHello(injector, toWire(test));  // TRANSIENT_LOCAL: read by the handshake
+  const HandshakeResult result = handshake(participant, mine, within(2s));
+  EXPECT_EQ(result.outcome, HandshakeOutcome::NoPeer);
+  EXPECT_EQ(result.malformedHellos, 1);
+  EXPECT_EQ(result.refusedHellos, 0);
+  // The same hello with the other role is accepted: only the role made the difference.
+  HelloInfo genuine = test;
+  genuine.role = toString(other);
+  injector.sendHello(genuine);
+  EXPECT_EQ(handshake(participant, mine, within(kMatchTimeout)).outcome, HandshakeOutcome::Accepted);
+}
+
+TEST_F(DdsSessionTest, TheActorRefusesAHelloOfTheTestRole) { expectTestRoleHelloRefused(Role::Actor); }
+TEST_F(DdsSessionTest, TheSensorRefusesAHelloOfTheTestRole) { expectTestRoleHelloRefused(Role::Sensor); }
+
 TEST_F(DdsSessionTest, OwnSamplesAndOwnMatchesDoNotCount) {
   // Alone on the domain: the Actor's Hello writer matches only its own Hello reader.
   DdsSession actor(Role::Actor, loopbackConfig());
@@ -284,6 +312,7 @@ TEST_F(DdsSessionTest, RoleDecidesWhichEndpointsExist) {
 
   EXPECT_EQ(parseRole("sensor"), Role::Sensor);
   EXPECT_THROW(parseRole("Actor "), std::invalid_argument);
+  EXPECT_THROW(parseRole("test"), std::invalid_argument);
 }
 
 TEST_F(DdsSessionTest, InitialPeersAreAddedProgrammatically) {

@@ -76,6 +76,10 @@ TEST(WireCodecHello, RoundTripAndChecks) {
   auto error = fromWire(bad, back);
   ASSERT_TRUE(error.has_value());
   EXPECT_NE(error->find("role 'drone'"), std::string::npos) << *error;
+  bad.role("test");  // no test-only role on the network
+  error = fromWire(bad, back);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("role 'test'"), std::string::npos) << *error;
   bad = toWire(hello);
   bad.nonce(0);
   EXPECT_TRUE(fromWire(bad, back).has_value());

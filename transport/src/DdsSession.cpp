@@ -49,7 +49,6 @@ bool writes(Role role, Topic topic) {
   switch (role) {
     case Role::Actor: return topic == Topic::Plan || topic == Topic::Hello;
     case Role::Sensor: return topic == Topic::Abstraction || topic == Topic::Hello;
-    case Role::Test: return true;
   }
   return false;
 }
@@ -58,7 +57,6 @@ bool reads(Role role, Topic topic) {
   switch (role) {
     case Role::Actor: return topic == Topic::Abstraction || topic == Topic::Hello;
     case Role::Sensor: return topic == Topic::Plan || topic == Topic::Hello;
-    case Role::Test: return true;
   }
   return false;
 }
@@ -197,15 +195,13 @@ std::optional<std::string> DdsSession::processProfileFile() {
 Role parseRole(const std::string& text) {
   if (text == "actor") return Role::Actor;
   if (text == "sensor") return Role::Sensor;
-  if (text == "test") return Role::Test;
-  throw std::invalid_argument("unknown DDS role '" + text + "' (expected actor, sensor or test)");
+  throw std::invalid_argument("unknown DDS role '" + text + "' (expected actor or sensor)");
 }
 
 std::string toString(Role role) {
   switch (role) {
     case Role::Actor: return "actor";
     case Role::Sensor: return "sensor";
-    case Role::Test: return "test";
   }
   return "?";
 }
@@ -335,7 +331,7 @@ void DdsSession::Impl::enable(const std::string& partition) {
     // Every role's endpoints, described with the QoS this process would give them (the peers load
     // the same profile file), so that the peer's endpoints are known without SEDP.
     std::vector<StaticEndpoint> endpoints;
-    for (Role r : {Role::Actor, Role::Sensor, Role::Test}) {
+    for (Role r : {Role::Actor, Role::Sensor}) {
       for (Topic topic : kTopics) {
         const std::string typeName = topics[topicIndex(topic)]->get_type_name();
         if (writes(r, topic)) {

@@ -88,8 +88,8 @@ std::optional<std::string> fromWire(const msg::Hello& sample, HelloInfo& out) {
   out.sessionName = sample.session_name();
   out.scenarioName = sample.scenario_name();
   if (out.nonce == 0) return std::string("hello: nonce 0 (every run draws a non-zero nonce)");
-  if (out.role != "actor" && out.role != "sensor" && out.role != "test")
-    return "hello: unknown role '" + out.role + "' (expected actor, sensor or test)";
+  if (out.role != "actor" && out.role != "sensor")
+    return "hello: unknown role '" + out.role + "' (expected actor or sensor)";
   if (out.framework != "u" && out.framework != "as" && out.framework != "fi" && out.framework != "asw")
     return "hello: unknown framework '" + out.framework + "' (expected u, as, fi or asw)";
   return std::nullopt;

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mapcomm::transport::HelloInfo hello;
   if (mapcomm::transport::fromWire(sample, hello)) return 0;  // rejected: fine
   FUZZ_CHECK(hello.nonce != 0);
-  FUZZ_CHECK(hello.role == "actor" || hello.role == "sensor" || hello.role == "test");
+  FUZZ_CHECK(hello.role == "actor" || hello.role == "sensor");
   FUZZ_CHECK(hello.framework == "u" || hello.framework == "as" || hello.framework == "fi" || hello.framework == "asw");
   FUZZ_CHECK(mapcomm::transport::toWire(hello) == sample);
   mapcomm::transport::HelloInfo again;

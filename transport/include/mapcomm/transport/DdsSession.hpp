@@ -37,10 +37,12 @@
 
 namespace mapcomm::transport {
 
-/// Actor: writes Plan and Hello, reads Abstraction and Hello. Sensor: the reverse.
-/// Test: every writer and reader (tests only; it also matches itself, which receives skip).
-enum class Role { Actor, Sensor, Test };
-Role parseRole(const std::string& text);  // "actor", "sensor", "test"; else std::invalid_argument
+/// Actor: writes Plan and Hello, reads Abstraction and Hello. Sensor: the reverse. There is no
+/// other role: a participant describes (static discovery) and pairs with these two only, so no
+/// endpoint or hello of a test-only role is reachable from the network; tests that need to
+/// publish other samples use transport/testing (DdsSessionTestAccess).
+enum class Role { Actor, Sensor };
+Role parseRole(const std::string& text);  // "actor", "sensor"; else std::invalid_argument
 std::string toString(Role role);
 
 enum class Topic { Abstraction, Plan, Hello };

@@ -33,7 +33,8 @@ struct HandshakeResult {
   ParticipantKey peerKey{};  // the partner's participant (Accepted only)
   std::uint32_t session = 0; // sessionId(actor nonce, sensor nonce) (Accepted only)
   std::string refusal;       // the last refusal, if a peer was refused
-  int malformedHellos = 0;   // hello samples that failed to decode (counted as rejected)
+  int malformedHellos = 0;   // hello samples that failed fromWire(), e.g. of a role other than
+                             // actor and sensor (counted as rejected)
   int refusedHellos = 0;     // hellos of peers that run another scenario, framework, seed or session
 };
 

@@ -16,7 +16,7 @@ struct HelloInfo {
   std::uint64_t scenarioHash = 0;  // hash of scenario, map and templates; both sides must agree
   std::uint32_t seed = 0;          // random seed of the run; both sides must agree
   std::uint32_t step = 0;          // the step this side is at (0 on a fresh start)
-  std::string role;                // "actor" or "sensor" ("test" in tests)
+  std::string role;                // "actor" or "sensor" (fromWire refuses any other)
   std::string framework;           // "u", "as", "fi" or "asw"; both sides must agree
   std::string sessionName;         // --session NAME; both sides must agree ("" = any partner)
   std::string scenarioName;        // informational only, not compared

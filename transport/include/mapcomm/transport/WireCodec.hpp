@@ -28,7 +28,7 @@ msg::Plan toWire(std::uint32_t session, const PlanFrame& frame);
 std::optional<std::string> fromWire(const msg::Plan& sample, std::uint32_t& session, PlanFrame& out);
 
 msg::Hello toWire(const HelloInfo& hello);
-/// The nonce must be non-zero, the role "actor", "sensor" or "test", the framework u/as/fi/asw.
+/// The nonce must be non-zero, the role "actor" or "sensor", the framework u/as/fi/asw.
 std::optional<std::string> fromWire(const msg::Hello& sample, HelloInfo& out);
 
 /// Serialized size in bytes of one sample as DDS sends it: the CDR encoding produced by the
