@@ -7,7 +7,7 @@
 //
 // Exit codes: 0 done (goal reached), 4 done without reaching the goal (step limit),
 //             2 bad input, refused peer or a journal of another run, 130 stopped by SIGINT/SIGTERM
-//             (results written).
+//             (results written), 6 the machine failed (app/ExitCodes.hpp; --resume goes on).
 //
 // This file holds the program's loop (run) and main; the exchange with the Sensor is SensorLink
 // (SensorLink.hpp), the replay of the journal on --resume JournalReplay.hpp.
@@ -21,6 +21,7 @@
 #include "SensorState.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CrashPoint.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
@@ -260,7 +261,6 @@ int main(int argc, char** argv) {
     return run(options);
   } catch (const std::exception& e) {
     app::setLog("mapcomm-actor", app::LogLevel::Error);
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e, "once there is room, the same command with --resume finishes the run from its journal");
   }
 }

@@ -6,6 +6,7 @@ add_library(mapcomm_app
   src/CommandLine.cpp
   src/CrashPoint.cpp
   src/DecoderChoice.cpp
+  src/ExitCodes.cpp
   src/Log.cpp
   src/Progress.cpp
   src/RunJournal.cpp

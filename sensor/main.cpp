@@ -6,12 +6,14 @@
 // its Actor ("Restart" in docs/protocol.md).
 //
 // Exit codes: 0 done, 2 bad input, refused peer or a journal of another run, 3 lost the Actor
-//             (no plan within --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written).
+//             (no plan within --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written),
+//             6 the machine failed (app/ExitCodes.hpp; --resume goes on).
 #include <chrono>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CrashPoint.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunJournal.hpp"
 #include "mapcomm/app/RunOptions.hpp"
@@ -280,7 +282,6 @@ int main(int argc, char** argv) {
     return run(options);
   } catch (const std::exception& e) {
     app::setLog("mapcomm-sensor", app::LogLevel::Error);
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e, "once there is room, the same command with --resume finishes the run from its journal");
   }
 }

@@ -7,6 +7,7 @@
 
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/io/Files.hpp"
 
 namespace mapcomm::app {
 namespace {
@@ -102,7 +103,7 @@ io::JournalDurability journalDurability(const RunOptions& options) {
 OpenedJournal openRunJournal(const RunOptions& options, const io::JournalHeader& header) {
   std::error_code error;
   std::filesystem::create_directories(options.outDir, error);
-  if (error) throw std::runtime_error(options.outDir + ": cannot create output folder: " + error.message());
+  if (error) throw io::MachineFailure(options.outDir + ": cannot create output folder: " + error.message());
   const std::string path = (std::filesystem::path(options.outDir) / (header.role + ".journal")).string();
   if (options.resume) {
     std::optional<io::JournalContents> contents = io::readJournal(path);

@@ -13,6 +13,8 @@
 // the decoder calls only, no cost).
 // Progress: one line per run on stderr (updated in place on a terminal). At the end a table of
 // mean decoder ms per step and the ratio QP / Kalman is printed to stdout.
+// Exit codes: 0 every run ended, 3 some run failed (an error row), 2 bad input, 6 the machine
+//             failed (app/ExitCodes.hpp: the CSV could not be written, out of memory).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -28,6 +30,7 @@
 #include "TimingCsv.hpp"
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CommandLine.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
@@ -134,7 +137,6 @@ int main(int argc, char** argv) {
     printTable(rows, horizons);
     return failures == 0 ? 0 : 3;
   } catch (const std::exception& e) {
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e);
   }
 }

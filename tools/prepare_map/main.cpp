@@ -3,8 +3,8 @@
 // resampling), with a provenance file beside it (io::saveMapWithProvenance). Also prints the
 // statistics of map files (MapStats.hpp).
 //
-// Exit codes: 0 success, 2 bad input or usage (nothing written), 1 an unexpected failure while
-// writing (nothing left behind either).
+// Exit codes: 0 success, 2 bad input or usage (nothing written), 6 the machine failed while
+// writing (a full disk, an I/O error: nothing left behind either), 1 any other unexpected failure.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
@@ -22,6 +22,7 @@
 #include "Inclination.hpp"
 #include "MapStats.hpp"
 #include "mapcomm/app/CommandLine.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/io/MapImage.hpp"
@@ -277,6 +278,7 @@ int main(int argc, char** argv) {
     mapcomm::app::logError(error.what());
     return 2;
   } catch (const std::exception& error) {
+    if (mapcomm::app::isMachineFailure(error)) return mapcomm::app::logFailure(error);
     mapcomm::app::logError(error.what());
     return 1;
   }

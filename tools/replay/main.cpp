@@ -3,7 +3,8 @@
 // and packets as the two-process run, so the same steps; checked against steps.csv), and draws
 // the live view's layers with a time bar, one frame every --every steps, into a GIF or an MP4.
 //
-// Exit codes: 0 written, 2 bad input (a missing or foreign file in RUN_DIR, a bad --out).
+// Exit codes: 0 written, 2 bad input (a missing or foreign file in RUN_DIR, a bad --out), 6 the
+//             machine failed (app/ExitCodes.hpp: out of memory, a file the io library could not write).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "RunFolder.hpp"
 #include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
 #include "mapcomm/io/Files.hpp"
@@ -105,7 +107,6 @@ int main(int argc, char** argv) {
     io::checkOutputFolder(folder.empty() ? "." : folder.string());  // before the re-simulation
     return replay(settings);
   } catch (const std::exception& e) {
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e);
   }
 }

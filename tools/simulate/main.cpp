@@ -2,7 +2,8 @@
 // packets as the two-process run; for batch experiments and as the reference in tests.
 //
 // Exit codes: 0 reached the goal, 4 did not (step limit), 2 bad input, 130 stopped by
-//             SIGINT/SIGTERM (the steps so far written).
+//             SIGINT/SIGTERM (the steps so far written), 6 the machine failed (app/ExitCodes.hpp:
+//             a result file could not be written, out of memory).
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "mapcomm/app/Allocator.hpp"
 #include "mapcomm/app/CommandLine.hpp"
 #include "mapcomm/app/DecoderChoice.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/Progress.hpp"
 #include "mapcomm/app/StopSignal.hpp"
@@ -73,7 +75,6 @@ int main(int argc, char** argv) {
     if (interrupted) return 130;
     return summary.reachedGoal ? 0 : 4;
   } catch (const std::exception& e) {
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e);
   }
 }

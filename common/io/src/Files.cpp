@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +13,9 @@
 namespace mapcomm::io {
 namespace {
 std::function<void(const std::string&)> gWarn = [](const std::string& message) { std::cerr << "warning: " << message << std::endl; };
+
+// ": <the system's reason>" if a call set errno since it was cleared, else "".
+std::string reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); }
 }  // namespace
 
 void setWarningHandler(std::function<void(const std::string&)> handler) { gWarn = std::move(handler); }
@@ -22,14 +27,18 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string temporary = path + ".tmp";
+  errno = 0;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    if (!out) throw MachineFailure(path + ": cannot create the file" + reason());
     write(out);
-    if (!out.flush()) {
+    out.flush();
+    if (out) out.close();  // checked too: some file systems (NFS) report a failed write only there
+    if (!out) {
+      const std::string message = path + ": write failed" + reason();
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error(path + ": write failed");
+      throw MachineFailure(message);
     }
   }
   std::error_code error;
@@ -37,7 +46,7 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   if (error) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error(path + ": cannot write: " + error.message());
+    throw MachineFailure(path + ": cannot write: " + error.message());
   }
 }
 

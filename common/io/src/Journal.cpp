@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mapcomm/io/Files.hpp"
+
 namespace mapcomm::io {
 namespace {
 
@@ -140,7 +142,7 @@ std::optional<std::string> journalMismatch(const JournalHeader& expected, const 
 
 JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header, JournalDurability durability) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(path + ": cannot create the journal: " + errnoText());
+  if (fd < 0) throw MachineFailure(path + ": cannot create the journal: " + errnoText());
   JournalWriter writer(path, fd, durability);
   std::vector<std::uint8_t> bytes(kMagic, kMagic + sizeof kMagic);
   const std::vector<std::uint8_t> record = frame(kJournalHeaderType, headerData(header));
@@ -160,12 +162,12 @@ JournalWriter JournalWriter::create(const std::string& path, const JournalHeader
 
 JournalWriter JournalWriter::resume(const std::string& path, const JournalContents& contents, JournalDurability durability) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error(path + ": cannot open the journal to append: " + errnoText());
+  if (fd < 0) throw MachineFailure(path + ": cannot open the journal to append: " + errnoText());
   JournalWriter writer(path, fd, durability);
   if (::ftruncate(fd, static_cast<off_t>(contents.wholeBytes)) != 0 ||
       ::lseek(fd, static_cast<off_t>(contents.wholeBytes), SEEK_SET) < 0 ||
       (durability == JournalDurability::PowerLoss && ::fdatasync(fd) != 0))
-    throw std::runtime_error(path + ": cannot cut the journal's torn tail: " + errnoText());
+    throw MachineFailure(path + ": cannot cut the journal's torn tail: " + errnoText());
   return writer;
 }
 
@@ -200,11 +202,11 @@ void JournalWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(path_ + ": cannot write the journal: " + errnoText());
+    if (n <= 0) throw MachineFailure(path_ + ": cannot write the journal: " + errnoText());
     done += static_cast<std::size_t>(n);
   }
   if (durability_ == JournalDurability::PowerLoss && ::fdatasync(fd_) != 0)
-    throw std::runtime_error(path_ + ": cannot sync the journal: " + errnoText());
+    throw MachineFailure(path_ + ": cannot sync the journal: " + errnoText());
 }
 
 void JournalWriter::append(std::uint8_t type, const std::vector<std::uint8_t>& data) {

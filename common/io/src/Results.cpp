@@ -152,7 +152,7 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
 void writeRunOutput(const std::string& folder, const GridShape& grid, RunOutput&& output) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  if (error) throw std::runtime_error(folder + ": cannot create output folder: " + error.message());
+  if (error) throw MachineFailure(folder + ": cannot create output folder: " + error.message());
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "steps.csv").string(), stepsCsv(output.steps));
   writeFileAtomically((dir / "estimate.csv").string(),

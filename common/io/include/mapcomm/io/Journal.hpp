@@ -69,12 +69,12 @@ enum class JournalDurability {
 class JournalWriter {
  public:
   /// Creates `path` (replacing any file there) holding the magic and `header`, durable on return
-  /// as `durability` says (PowerLoss also syncs the folder's entry). Throws std::runtime_error
-  /// naming the file on any I/O error.
+  /// as `durability` says (PowerLoss also syncs the folder's entry). Throws MachineFailure
+  /// (Files.hpp) naming the file on any I/O error.
   static JournalWriter create(const std::string& path, const JournalHeader& header,
                               JournalDurability durability = JournalDurability::ProcessCrash);
   /// Opens the existing journal `path` (read by readJournal) for appending: the file is cut to
-  /// `contents.wholeBytes`, dropping a torn tail. Throws std::runtime_error naming the file.
+  /// `contents.wholeBytes`, dropping a torn tail. Throws MachineFailure naming the file.
   static JournalWriter resume(const std::string& path, const JournalContents& contents,
                               JournalDurability durability = JournalDurability::ProcessCrash);
 
@@ -85,7 +85,8 @@ class JournalWriter {
   ~JournalWriter();
 
   /// Appends one record (type 1..255) in one write(2), then fdatasync(2) for PowerLoss.
-  /// Throws std::runtime_error naming the file if the write or the sync fails, and
+  /// Throws MachineFailure naming the file if the write or the sync fails (a write that stopped
+  /// part-way leaves a torn last record, which a resume drops), and
   /// std::invalid_argument for type 0 or a record above kJournalMaxRecordBytes.
   void append(std::uint8_t type, const std::vector<std::uint8_t>& data);
 
