@@ -34,6 +34,7 @@ set(MAPCOMM_SYSTEM_TESTS
   run_resume_same_result
   sensor_stall_actor_takes_it_back
   resume_refuses_other_runs
+  full_disk_then_resume
 )
 foreach(name ${MAPCOMM_SYSTEM_TESTS})
   add_test(NAME system.${name}

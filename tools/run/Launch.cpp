@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/RunOptions.hpp"
 #include "mapcomm/transport/DdsConfig.hpp"
 
@@ -42,14 +43,17 @@ void checkForwardedArguments(const std::string& program, const std::vector<std::
 }
 
 std::string describeEnd(const ChildOutcome& child) {
-  const std::string end = child.signal != 0 ? "killed by signal " + std::to_string(child.signal) + " (" +
-                                                  strsignal(child.signal) + ")"
-                                            : "exit " + std::to_string(child.exitCode);
+  std::string end = child.signal != 0 ? "killed by signal " + std::to_string(child.signal) + " (" +
+                                            strsignal(child.signal) + ")"
+                                      : "exit " + std::to_string(child.exitCode);
+  if (child.signal == 0 && child.exitCode == app::kExitMachineFailed) end += ", the machine failed";
   return child.stoppedByUs ? end + ", stopped by mapcomm-run" : end;
 }
 
 int runExitCode(const std::vector<ChildOutcome>& children) {
   if (any(children, [](const ChildOutcome& c) { return !c.stoppedByUs && c.signal == 0 && c.exitCode == 2; })) return 2;
+  if (any(children, [](const ChildOutcome& c) { return !c.stoppedByUs && c.signal == 0 && c.exitCode == app::kExitMachineFailed; }))
+    return app::kExitMachineFailed;
   if (any(children, [](const ChildOutcome& c) { return !c.stoppedByUs && c.signal != 0; })) return 5;
   if (any(children, [](const ChildOutcome& c) { return c.stoppedByUs || c.exitCode == 130; })) return 130;
   if (any(children, [](const ChildOutcome& c) { return c.name == "sensor" && c.exitCode == 3; })) return 3;
@@ -58,8 +62,9 @@ int runExitCode(const std::vector<ChildOutcome>& children) {
   return 0;
 }
 
-std::string outcomeLine(const std::string& log, const std::string& program) {
+std::string outcomeLine(const std::string& log, const std::string& program, std::uintmax_t from) {
   std::ifstream in(log);
+  in.seekg(static_cast<std::streamoff>(from));
   std::string line, last, error;
   const std::string own = program + ": error: ";
   while (std::getline(in, line)) {

@@ -5,9 +5,11 @@
 // journals (docs/protocol.md, "Restart").
 //
 // Exit codes (tools/run/Launch.hpp, the first that applies): 2 bad input (its own arguments, which
-// it checks by the programs' rules before it starts either, or a program's exit 2), 5 a program
-// was killed by a signal mapcomm-run did not send, 124 timed out (both stopped), 130 interrupted,
-// 3 the Sensor lost its Actor, 4 the Actor did not reach the goal, 1 any other failure, 0 done.
+// it checks by the programs' rules before it starts either, or a program's exit 2), 6 the machine
+// failed (a program's exit 6, or mapcomm-run's own: a file could not be written, out of memory;
+// --resume finishes the run once there is room), 5 a program was killed by a signal mapcomm-run
+// did not send, 124 timed out (both stopped), 130 interrupted, 3 the Sensor lost its Actor, 4 the
+// Actor did not reach the goal, 1 any other failure, 0 done.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -17,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <filesystem>
@@ -27,6 +30,7 @@
 #include "Launch.hpp"
 #include "ResultsMerge.hpp"
 #include "mapcomm/app/CommandLine.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/LiveView.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/app/RunOptions.hpp"
@@ -70,6 +74,7 @@ struct Child {
   int signal = 0;        // the signal that killed it, if one did
   bool exited = false;
   bool stopped = false;  // we sent it SIGTERM / SIGKILL
+  std::uintmax_t logStart = 0;  // bytes of its log before it started (an earlier run's, on --resume)
 };
 
 // Starts `program` with its stdout and stderr in `log` (appended to with `appendLog`: a resumed run
@@ -88,6 +93,8 @@ Child spawn(const std::string& name, const fs::path& program, const std::vector<
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | (appendLog ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   Child child{name};
+  std::error_code ignored;
+  if (appendLog && fs::exists(log, ignored)) child.logStart = fs::file_size(log, ignored);
   const int error = posix_spawn(&child.pid, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw std::runtime_error("cannot start " + program.string() + ": " + std::strerror(error));
@@ -256,7 +263,8 @@ int main(int argc, char** argv) {
     for (const Child& c : children) {
       outcomes.push_back({c.name, c.status, c.signal, c.stopped});
       std::cout << "  " << c.name << " (" << mapcomm::tools::describeEnd(outcomes.back()) << "): "
-                << mapcomm::tools::outcomeLine((fs::path(outDir) / (c.name + ".log")).string(), "mapcomm-" + c.name) << "\n";
+                << mapcomm::tools::outcomeLine((fs::path(outDir) / (c.name + ".log")).string(), "mapcomm-" + c.name, c.logStart)
+                << "\n";
     }
     if (timedOut) {
       mapcomm::app::logError("timed out after " + mapcomm::formatNumber(timeoutSeconds) + " s; both programs stopped");
@@ -266,9 +274,12 @@ int main(int argc, char** argv) {
     std::cout << "mapcomm-run: " << (files.empty() ? "no results in " : "results in ") << fs::absolute(outDir).string();
     for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : " (") << files[i] << (i + 1 == files.size() ? ")" : "");
     std::cout << std::endl;
-    return mapcomm::tools::runExitCode(outcomes);
+    const int code = mapcomm::tools::runExitCode(outcomes);
+    if (code == mapcomm::app::kExitMachineFailed)
+      mapcomm::app::logError("the machine failed in a program (exit 6, its line above: a file it could not write, or out of "
+                             "memory); once there is room, the same command with --resume finishes the run from the journals");
+    return code;
   } catch (const std::exception& e) {
-    mapcomm::app::logError(e.what());
-    return 2;
+    return mapcomm::app::logFailure(e);
   }
 }
