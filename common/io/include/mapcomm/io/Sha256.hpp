@@ -3,7 +3,8 @@
 // digest. It names a DEM file in a map's provenance (mapcomm-prepare-map) and, cut to its first
 // 64 bits, is the scenario hash both robots compare in the handshake (ScenarioLoader).
 // Speed: libcrypto uses the CPU's SHA extensions where it has them; on a 4096 x 4096 map (128 MiB
-// of doubles) it took less time than the FNV-1a it replaced (docs/results/core-bench.md).
+// of doubles) it took less time than the FNV-1a it replaced in each of 5 alternating runs
+// (docs/results/core-bench.md).
 #include <array>
 #include <cstddef>
 #include <cstdint>
