@@ -6,11 +6,13 @@
 // its Actor ("Restart" in docs/protocol.md).
 //
 // Exit codes: 0 done, 2 bad input, refused peer or a journal of another run, 3 lost the Actor
-//             (no plan within --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written).
+//             (no plan within --peer-timeout), 130 stopped by SIGINT/SIGTERM (results written),
+//             6 the machine failed (app/ExitCodes.hpp; --resume goes on).
 #include <chrono>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/runtime/CrashPoint.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/runtime/RunJournal.hpp"
@@ -156,6 +158,11 @@ int run(const app::RunOptions& options) {
       case PlanReply::Kind::Ignore:
         lastPlan = steady_clock::now();
         continue;
+      case PlanReply::Kind::Wait:  // a team's plan naming another Sensor's abstraction not yet here
+        lastPlan = steady_clock::now();
+        app::logDebug("plan " + std::to_string(frame.step) + " waits for Sensor " + std::to_string(reply.missing.sensor) +
+                      "'s abstraction of step " + std::to_string(reply.missing.step));
+        continue;
       case PlanReply::Kind::Bye:
         lastPlan = steady_clock::now();
         if (reply.firstBye) journal.writer.append(static_cast<std::uint8_t>(runtime::SensorRecord::Finished), {});
@@ -215,7 +222,6 @@ int main(int argc, char** argv) {
     return run(options);
   } catch (const std::exception& e) {
     app::setLog("mapcomm-sensor", app::LogLevel::Error);
-    app::logError(e.what());
-    return 2;
+    return app::logFailure(e, "once there is room, the same command with --resume finishes the run from its journal");
   }
 }

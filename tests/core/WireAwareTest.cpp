@@ -129,7 +129,7 @@ TEST(WireAwareFormatsTest, PayloadCarriesTheIntervalAndPlansTheTrail) {
   ASSERT_FALSE(decodePlanBody(frame, grid, none, back, true).has_value());
   EXPECT_EQ(back.trail, plan.trail);
   EXPECT_EQ(back.path, plan.path);
-  const PlanFrame noTrail{9, encodePlanBody(PlanPacket{9, Cell{4, 6}, plan.path, {}, false, {}}, nullptr, grid, false)};
+  const PlanFrame noTrail{9, encodePlanBody(PlanPacket{9, Cell{4, 6}, plan.path, {}, false, {}, {}}, nullptr, grid, false)};
   EXPECT_TRUE(decodePlanBody(noTrail, grid, none, back, true).has_value());
 }
 

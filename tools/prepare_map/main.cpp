@@ -3,8 +3,8 @@
 // resampling), with a provenance file beside it (io::saveMapWithProvenance). Also prints the
 // statistics of map files (MapStats.hpp).
 //
-// Exit codes: 0 success, 2 bad input or usage (nothing written), 1 an unexpected failure while
-// writing (nothing left behind either).
+// Exit codes: 0 success, 2 bad input or usage (nothing written), 6 the machine failed while
+// writing (a full disk, an I/O error: nothing left behind either), 1 any other unexpected failure.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
@@ -22,9 +22,11 @@
 #include "Inclination.hpp"
 #include "MapStats.hpp"
 #include "mapcomm/app/CommandLine.hpp"
+#include "mapcomm/app/ExitCodes.hpp"
 #include "mapcomm/app/Log.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/io/MapImage.hpp"
+#include "mapcomm/io/Sha256.hpp"
 
 #ifndef MAPCOMM_VERSION
 #define MAPCOMM_VERSION "unknown"
@@ -226,7 +228,7 @@ int prepare(const Options& options) {
   const bool resampled = cols != window.width || rows != window.height;
   mapcomm::io::MapProvenance provenance;
   provenance.source.file = demPath.filename().string();
-  if (fs::is_regular_file(demPath)) provenance.source.sha256 = sha256OfFile(options.dem);
+  if (fs::is_regular_file(demPath)) provenance.source.sha256 = mapcomm::io::toHex(mapcomm::io::sha256OfFile(options.dem));
   provenance.source.driver = dem->driverName();
   provenance.source.dataType = dem->dataTypeName();
   provenance.source.elevationUnit = dem->unitType().empty() ? "not stated in the file" : dem->unitType();
@@ -276,6 +278,7 @@ int main(int argc, char** argv) {
     mapcomm::app::logError(error.what());
     return 2;
   } catch (const std::exception& error) {
+    if (mapcomm::app::isMachineFailure(error)) return mapcomm::app::logFailure(error);
     mapcomm::app::logError(error.what());
     return 1;
   }

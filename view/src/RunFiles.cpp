@@ -38,7 +38,7 @@ RgbImage finalRunPicture(const GridShape& grid, const io::RunOutput& output, std
 void writeRunOutput(const std::string& folder, const GridShape& grid, io::RunOutput&& output) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  if (error) throw std::runtime_error(folder + ": cannot create output folder: " + error.message());
+  if (error) throw io::MachineFailure(folder + ": cannot create output folder: " + error.message());
   const std::filesystem::path dir(folder);
   io::writeFileAtomically((dir / "steps.csv").string(), io::stepsCsv(output.steps));
   io::writeFileAtomically((dir / "estimate.csv").string(),
