@@ -61,6 +61,10 @@ void printOutcome(const RunSummary& s, bool interrupted, const std::string& outD
 int run(const app::RunOptions& options) {
   io::checkOutputFolder(options.outDir);  // before any work: a bad --out must not cost a mission
   const io::LoadedScenario loaded = io::loadScenario(options.scenarioFile, options.overrides);
+  if (!loaded.scenario.isPair())
+    throw std::invalid_argument(options.scenarioFile + ": a team (" + std::to_string(loaded.scenario.actors.size()) + " Actors, " +
+                                std::to_string(loaded.scenario.sensors.size()) +
+                                " Sensors) runs in one process only for now: use mapcomm-simulate (the DDS team is issue 19's next part)");
   const Scenario& scenario = loaded.scenario;
   const GridShape grid = loaded.map.shape();
   app::logInfo("scenario " + scenario.name + ": " + std::to_string(loaded.map.shape().rows) + " x " +

@@ -38,6 +38,8 @@ int replay(const ReplaySettings& settings) {
   const tools::RunFolder run = tools::readRunFolder(settings.runDir);
   const std::string scenarioFile = settings.scenarioOverride.empty() ? run.scenarioFile : settings.scenarioOverride;
   const io::LoadedScenario loaded = io::loadScenario(scenarioFile, run.overrides);
+  if (!loaded.scenario.isPair())
+    throw std::invalid_argument(scenarioFile + ": mapcomm-replay animates a pair's run; a team's is not supported yet");
   if (loaded.hash != run.scenarioHash)
     throw std::runtime_error(settings.runDir + "/run.json: the run was made from another version of " + scenarioFile +
                              " (its map, templates or keys differ), so a re-simulation would not show that run");

@@ -174,7 +174,9 @@ int main(int argc, char** argv) {
     mapcomm::app::parseCommandLine(cli, argc, argv);
     const mapcomm::Framework f = mapcomm::parseFramework(framework);
     if (!(timeoutSeconds > 0)) throw std::invalid_argument("--timeout must be positive, got " + mapcomm::formatNumber(timeoutSeconds));
-    mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    const mapcomm::io::LoadedScenario loaded = mapcomm::io::loadScenario(scenario, overrides);  // fail here, once, with the loader's message
+    if (!loaded.scenario.isPair())
+      throw std::invalid_argument(scenario + ": a team runs in one process only for now: use mapcomm-simulate");
     if (viewStepMs != 0 && !cli.count("--view")) throw std::invalid_argument("--view-step-ms needs --view PORT");
     if (cli.count("--view")) mapcomm::view::checkViewPortAvailable(viewPort);  // before anything starts
     if (domain.empty() && !std::getenv("MAPCOMM_DDS_DOMAIN")) domain = std::to_string(claimFreeDomain());

@@ -1,11 +1,13 @@
 // mapcomm-simulate: the frameworks' step loop in one process (no DDS), the same agents and
-// packets as the two-process run; for batch experiments and as the reference in tests.
+// packets as the two-process run; for batch experiments and as the reference in tests. A team
+// scenario (actors: / sensors:) writes one folder per Actor, named by its id, and team.json.
 //
 // Exit codes: 0 reached the goal, 4 did not (step limit), 2 bad input, 130 stopped by
 //             SIGINT/SIGTERM (the steps so far written), 6 the machine failed (app/ExitCodes.hpp:
 //             a result file could not be written, out of memory).
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "mapcomm/app/Allocator.hpp"
@@ -43,38 +45,56 @@ int main(int argc, char** argv) {
     const Framework f = parseFramework(framework);
     io::checkOutputFolder(outDir);
     const io::LoadedScenario loaded = io::loadScenario(scenarioFile, overrides);
-    InProcessResult result;
+    const Scenario& scenario = loaded.scenario;
+    std::vector<const Codebook*> codebooks;
+    for (const Codebook& codebook : loaded.codebooks) codebooks.push_back(&codebook);
+    std::vector<InProcessResult> results;
     {
-      app::Progress progress;  // on a terminal only
+      app::Progress progress;  // on a terminal only: the first Actor's
       long long bits = 0;
-      const StepObserver observer = [&](ActorAgent& actor, const PlanPacket&, const StepRecord& step) {
+      const TeamStepObserver observer = [&](std::size_t index, ActorAgent& actor, const PlanPacket&, const StepRecord& step) {
         bits += step.bits;
+        if (index != 0) return;
         const Cell at = actor.position(), goal = actor.goal();
         progress.update(step.step, std::abs(at.row - goal.row) + std::abs(at.col - goal.col), bits);
       };
-      result = runInProcess(loaded.scenario, loaded.map, loaded.codebook(), f, seedValue,
-                            app::decoderFactoryFor(loaded.scenario), observer, app::stopRequested);
+      results = runTeamInProcess(scenario, loaded.map, codebooks, f, seedValue, app::decoderFactoryFor(scenario), observer,
+                                 app::stopRequested);
     }
     const bool interrupted = app::stopRequested();
-    for (StepRecord& step : result.steps)
-      if (step.informed) step.cdrBytes = abstractionCdrBytes(step.packedBytes);  // what the same sample costs over DDS
-    io::RunOutput output;
-    output.summary = summarise(result.steps, f, seedValue, result.summary.reachedGoal,
-                               result.summary.accumulatedCost);
-    output.scenarioName = loaded.scenario.name;
-    output.steps = result.steps;
-    output.finalEstimate = std::move(result.finalEstimate);
-    output.actorTraversed = result.actorTraversed;
-    output.sensorPositions = result.sensorPositions;
-    output.source = {&loaded, scenarioFile, overrides};
-    const RunSummary summary = output.summary;
-    view::writeRunOutput(outDir, loaded.map.shape(), std::move(output));
-    std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": " << summary.steps << " steps, "
-              << (summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
-              << summary.accumulatedCost << ", bits " << summary.bitsTotal << "; results in " << outDir
-              << std::endl;
+    // A pair keeps the one-robot layout; a team writes one folder per Actor and team.json.
+    std::vector<io::RunOutput> outputs;
+    for (std::size_t a = 0; a < results.size(); ++a) {
+      InProcessResult& result = results[a];
+      io::RunOutput output;
+      output.summary = summarise(result.steps, f, seedValue, result.summary.reachedGoal, result.summary.accumulatedCost);
+      output.scenarioName = scenario.name;
+      output.steps = std::move(result.steps);
+      output.finalEstimate = std::move(result.finalEstimate);
+      output.actorTraversed = std::move(result.actorTraversed);
+      output.sensorPositions = std::move(result.sensorPositions);
+      output.source = {&loaded, scenarioFile, overrides};
+      output.actor = a;
+      outputs.push_back(std::move(output));
+    }
+    if (!scenario.isPair()) {
+      io::checkOutputFolder(outDir);
+      io::writeFileAtomically((std::filesystem::path(outDir) / "team.json").string(), io::teamJson(outputs));
+    }
+    bool allReached = true;
+    for (io::RunOutput& output : outputs) {
+      const RunSummary summary = output.summary;
+      const std::string folder =
+          scenario.isPair() ? outDir : (std::filesystem::path(outDir) / scenario.actors.at(output.actor).id).string();
+      view::writeRunOutput(folder, loaded.map.shape(), std::move(output));
+      allReached = allReached && summary.reachedGoal;
+      std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": "
+                << (scenario.isPair() ? std::string() : scenario.actors.at(&output - outputs.data()).id + ": ") << summary.steps
+                << " steps, " << (summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
+                << summary.accumulatedCost << ", bits " << summary.bitsTotal << "; results in " << folder << std::endl;
+    }
     if (interrupted) return 130;
-    return summary.reachedGoal ? 0 : 4;
+    return allReached ? 0 : 4;
   } catch (const std::exception& e) {
     return app::logFailure(e);
   }

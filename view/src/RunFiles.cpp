@@ -48,6 +48,8 @@ void writeRunOutput(const std::string& folder, const GridShape& grid, io::RunOut
   io::writeFileAtomically((dir / "final_map.png").string(), std::string(finalPng.begin(), finalPng.end()));
   io::writeFileAtomically((dir / "report.html").string(), runReportHtml(output, finalPng));
   if (output.source.loaded) io::writeFileAtomically((dir / io::kRunSourceFile).string(), io::runSourceJson(output));
+  if (output.source.loaded && !output.source.loaded->scenario.isPair())
+    io::writeFileAtomically((dir / "abstractions.csv").string(), io::abstractionsCsv(output.steps, output.source.loaded->scenario));
   io::writeFileAtomically((dir / "summary.json").string(), io::summaryJson(output));  // last: its presence marks a complete run
 }
 

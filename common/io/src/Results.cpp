@@ -1,5 +1,6 @@
 #include "mapcomm/io/Results.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -29,9 +30,36 @@ std::string stepsCsv(const std::vector<StepRecord>& steps) {
     out << s.step << ',' << s.actorPosition.row << ',' << s.actorPosition.col << ',' << s.goal.row << ',' << s.goal.col << ','
         << s.sensorPosition.row << ',' << s.sensorPosition.col << ',' << s.theta << ',' << s.k << ',' << s.bits << ','
         << s.cdrBytes << ',' << s.packedBytes << ',' << s.decoderMs << ',' << s.encoderMs << ',' << s.plannerMs << ','
-        << s.enteredCost << ',' << (s.informed ? 1 : 0) << ',' << s.interval << '\n';
+        << s.enteredCost << ',' << (s.informed ? std::max<std::size_t>(1, s.abstractions.size()) : 0) << ',' << s.interval << '\n';
   }
   return out.str();
+}
+
+std::string abstractionsCsv(const std::vector<StepRecord>& steps, const Scenario& scenario) {
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "step,sensor,sensor_row,sensor_col,theta,k,bits,cdr_bytes,packed_bytes,encoder_ms,interval\n";
+  for (const StepRecord& s : steps)
+    for (const AbstractionRecord& a : s.abstractions)
+      out << s.step << ',' << scenario.sensors.at(static_cast<std::size_t>(a.sensor)).id << ',' << a.sensorPosition.row << ','
+          << a.sensorPosition.col << ',' << a.theta << ',' << a.k << ',' << a.bits << ',' << a.cdrBytes << ',' << a.packedBytes
+          << ',' << a.encoderMs << ',' << a.interval << '\n';
+  return out.str();
+}
+
+static nlohmann::json perSensorJson(const std::vector<StepRecord>& steps, const Scenario& scenario) {
+  nlohmann::json sensors = nlohmann::json::object();
+  for (const SensorParams& sensor : scenario.sensors)
+    sensors[sensor.id] = {{"messages", 0}, {"bits_total", 0}, {"packed_bytes_total", 0}, {"cdr_bytes_total", 0}};
+  for (const StepRecord& s : steps)
+    for (const AbstractionRecord& a : s.abstractions) {
+      nlohmann::json& entry = sensors[scenario.sensors.at(static_cast<std::size_t>(a.sensor)).id];
+      entry["messages"] = entry["messages"].get<long long>() + 1;
+      entry["bits_total"] = entry["bits_total"].get<long long>() + a.bits;
+      entry["packed_bytes_total"] = entry["packed_bytes_total"].get<long long>() + static_cast<long long>(a.packedBytes);
+      entry["cdr_bytes_total"] = entry["cdr_bytes_total"].get<long long>() + static_cast<long long>(a.cdrBytes);
+    }
+  return sensors;
 }
 
 // Streamed to the file: on a 4096 x 4096 map the text is about 170 MB.
@@ -89,6 +117,38 @@ std::string summaryJson(const RunOutput& output) {
       {"encoder_ms", percentilesJson(s.encoderMs)},
       {"planner_ms", percentilesJson(s.plannerMs)},
   };
+  if (output.source.loaded && !output.source.loaded->scenario.isPair()) {  // a team: who this is, and each Sensor's share
+    const Scenario& scenario = output.source.loaded->scenario;
+    j["actor"] = scenario.actors.at(output.actor).id;
+    j["sensors"] = perSensorJson(output.steps, scenario);
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string teamJson(const std::vector<RunOutput>& actors) {
+  if (actors.empty() || !actors.front().source.loaded) throw std::invalid_argument("teamJson: no Actor, or no scenario");
+  const Scenario& scenario = actors.front().source.loaded->scenario;
+  nlohmann::json j;
+  j["scenario"] = actors.front().scenarioName;
+  j["framework"] = toString(actors.front().summary.framework);
+  j["seed"] = actors.front().summary.seed;
+  double cost = 0.0;
+  long long bits = 0;
+  bool all = true;
+  std::vector<StepRecord> everyStep;
+  nlohmann::json perActor = nlohmann::json::object();
+  for (const RunOutput& actor : actors) {
+    perActor[scenario.actors.at(actor.actor).id] = nlohmann::json::parse(summaryJson(actor));
+    cost += actor.summary.accumulatedCost;
+    bits += actor.summary.bitsTotal;
+    all = all && actor.summary.reachedGoal;
+    everyStep.insert(everyStep.end(), actor.steps.begin(), actor.steps.end());
+  }
+  j["all_reached_goal"] = all;
+  j["accumulated_cost_total"] = cost;
+  j["bits_total"] = bits;
+  j["actors"] = perActor;
+  j["sensors"] = perSensorJson(everyStep, scenario);
   return j.dump(2) + "\n";
 }
 

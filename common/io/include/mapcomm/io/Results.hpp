@@ -30,11 +30,17 @@ struct RunOutput {
   std::vector<int> actorTraversed;    // linear indices of the cells the Actor entered
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
   std::optional<std::uint32_t> sensorSeed;  // the paired Sensor's seed (DDS runs)
+  std::size_t actor = 0;                    // the Actor's index in the scenario's team
   RunSource source;
 };
 
 /// steps.csv's text.
 std::string stepsCsv(const std::vector<StepRecord>& steps);
+/// abstractions.csv (a team's Actor): one row per abstraction applied, naming its Sensor by id.
+std::string abstractionsCsv(const std::vector<StepRecord>& steps, const Scenario& scenario);
+/// team.json: every Actor's summary.json by id, the team's totals and each Sensor's share.
+/// Precondition: every output's source.loaded is the same team scenario.
+std::string teamJson(const std::vector<RunOutput>& actors);
 /// estimate.csv: `values` (row-major over `grid`) as rows x cols numbers.
 void writeEstimateCsv(std::ostream& out, const GridShape& grid, const std::vector<double>& values);
 
