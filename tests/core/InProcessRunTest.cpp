@@ -2,11 +2,14 @@
 // Sensor's messages obey the bit arithmetic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "TinyScenario.hpp"
 #include "mapcomm/core/BitPacking.hpp"
+#include "mapcomm/core/ActorLoop.hpp"
 #include "mapcomm/core/InProcessRun.hpp"
+#include "mapcomm/core/InProcessSensorChannel.hpp"
 #include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -165,6 +168,51 @@ TEST_F(InProcessRunTest, TheObserverSeesEveryStepInOrderWithItsPlan) {
   }
   EXPECT_EQ(unobserved.finalEstimate, result.finalEstimate);
   EXPECT_EQ(unobserved.summary.accumulatedCost, result.summary.accumulatedCost);
+}
+
+// SensorAgent::forceTemplate (the Python Mission's step(template=i)): the forced template is sent
+// at that exchange only, the encoder's selection still runs, and a run without it is unchanged.
+TEST_F(InProcessRunTest, AForcedTemplateIsSentOnceWhileTheEncoderStillSelects) {
+  const Scenario& s = loaded_->scenario;
+  struct Pair {
+    Pair(const io::LoadedScenario& l)
+        : actor(l.scenario, l.map, &l.codebook, Framework::AbstractionSelection, 9),
+          sensor(l.scenario, l.map, l.codebook, Framework::AbstractionSelection, 9),
+          channel(sensor),
+          loop(actor) {
+      loop.addSensor(&channel, LinkStatus::Paired);
+    }
+    ActorAgent actor;
+    SensorAgent sensor;
+    InProcessSensorChannel channel;
+    ActorLoop loop;
+  };
+  Pair own(*loaded_), forced(*loaded_);
+  const int forcedStep = 3;
+  for (int t = 0; t < forcedStep; ++t) {
+    const StepRecord a = own.loop.step().record, b = forced.loop.step().record;
+    ASSERT_EQ(a.theta, b.theta);
+  }
+  const StepRecord chosen = own.loop.step().record;
+  ASSERT_TRUE(chosen.informed);
+  const int other = chosen.theta == 0 ? 1 : 0;
+  forced.channel.forceTemplate(other);
+  const StepRecord sent = forced.loop.step().record;
+  EXPECT_EQ(sent.theta, other);
+  EXPECT_EQ(sent.bits, static_cast<long long>(sent.k) * s.bits.value + s.bits.index);
+  // The selection ran on the same state: the same J(theta) as the run that sent its own choice.
+  EXPECT_EQ(forced.sensor.lastCosts(), own.sensor.lastCosts());
+  // Once: the next exchange is the encoder's choice again, the lowest J (ties: the lower index).
+  const StepRecord next = forced.loop.step().record;
+  ASSERT_TRUE(next.informed);
+  const std::vector<double>& costs = forced.sensor.lastCosts();
+  EXPECT_EQ(next.theta, std::min_element(costs.begin(), costs.end()) - costs.begin());
+
+  EXPECT_THROW(forced.channel.forceTemplate(loaded_->codebook.size()), std::out_of_range);
+  EXPECT_THROW(forced.channel.forceTemplate(-1), std::out_of_range);
+  SensorAgent fi(s, loaded_->map, loaded_->codebook, Framework::FullInformation, 9);
+  EXPECT_THROW(fi.forceTemplate(0), std::invalid_argument);
+  EXPECT_NO_THROW(fi.forceTemplate(std::nullopt));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/core/Elapsed.hpp"
@@ -64,6 +65,15 @@ void SensorAgent::addActorOverlap(const std::vector<int>& cells) {
   }
 }
 
+void SensorAgent::forceTemplate(std::optional<int> theta) {
+  if (theta && !sendsTemplateIndex(framework_))
+    throw std::invalid_argument("the " + toString(framework_) + " framework sends no template index: its Sensor sends the full resolution");
+  if (theta && (*theta < 0 || *theta >= codebook_.size()))
+    throw std::out_of_range("template " + std::to_string(*theta) + " is not in the codebook (0.." +
+                            std::to_string(codebook_.size() - 1) + ")");
+  forcedTheta_ = theta;
+}
+
 AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
   const GridShape& grid = truth_.shape();
   const auto start = SteadyClock::now();
@@ -106,6 +116,7 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan) {
       theta = wire.theta;
       interval = wire.interval;
     }
+    if (forcedTheta_) theta = *std::exchange(forcedTheta_, std::nullopt);
     lastCosts_ = std::move(choice.costs);
   } else {
     lastCosts_.clear();

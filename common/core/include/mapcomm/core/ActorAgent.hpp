@@ -90,6 +90,9 @@ class ActorAgent {
 
   MapDecoder& decoder() { return *decoder_; }
   const std::vector<int>& traversed() const { return traversed_; }  // every cell entered, in order
+  /// The current plan pi*_{t-1} (linear indices, from position() to the goal; empty: no path):
+  /// the path the next step's plan carries.
+  const std::vector<int>& plan() const { return plan_; }
   double accumulatedCost() const { return accumulatedCost_; }
   /// Time of pi*_{-1}, the first plan on the prior (made by the constructor), milliseconds.
   double firstPlanMs() const { return firstPlanMs_; }

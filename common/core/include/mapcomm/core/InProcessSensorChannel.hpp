@@ -1,6 +1,8 @@
 #pragma once
 // The link to a Sensor in the same process: every plan goes through its wire coding and the
 // Sensor's PlanResponder, as over DDS, and nothing is ever lost, so every exchange is Applied.
+#include <optional>
+
 #include "mapcomm/core/PlanResponder.hpp"
 #include "mapcomm/core/SensorAgent.hpp"
 #include "mapcomm/core/SensorChannel.hpp"
@@ -17,6 +19,8 @@ class InProcessSensorChannel : public SensorChannel {
   ExchangeResult exchange(const PlanFrame& frame, const Apply& apply) override;
   bool probe(const PlanFrame&) override { return true; }
   void farewell(const PlanFrame& finished, bool waitForBye) override;
+  /// The Sensor's template for its next exchange instead of its own choice (SensorAgent::forceTemplate).
+  void forceTemplate(std::optional<int> theta) { sensor_.forceTemplate(theta); }
 
  private:
   SensorAgent& sensor_;

@@ -41,6 +41,13 @@ class SensorAgent {
   /// last step answered (an Actor that went on without this Sensor: the steps between are sensed,
   /// the unacknowledged abstraction dropped).
   AbstractionPacket respond(const PlanPacket& plan);
+  /// Makes the next respond() send template `theta` instead of the encoder's choice, once; off
+  /// (std::nullopt) by default, so runs are the framework's own. For experiments on template
+  /// policies (the Python module's Mission.step(template=i)). The selection still runs, so
+  /// lastCosts() are that exchange's J(theta); in ASW the interval stays the one the encoder
+  /// chose for its own theta. Throws std::invalid_argument in FI (no template index on the wire)
+  /// and std::out_of_range if `theta` is not an index of the codebook.
+  void forceTemplate(std::optional<int> theta);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
   int lastTheta() const { return lastTheta_; }
@@ -75,6 +82,7 @@ class SensorAgent {
   std::map<std::uint32_t, std::vector<Cell>> answeredPaths_;  // plan paths, for delta decoding
   double lastEncoderMs_ = 0.0;
   int lastTheta_ = -1;
+  std::optional<int> forcedTheta_;  // forceTemplate: the next respond's template
   std::optional<std::uint32_t> lastExchange_;  // the step of the last plan answered
   std::uint32_t nextExchange_ = 0;
   std::vector<double> lastCosts_;
