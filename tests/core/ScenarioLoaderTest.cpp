@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "TinyScenario.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
 namespace mapcomm {
@@ -63,6 +64,26 @@ TEST_F(ScenarioLoaderTest, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("", {"noequals"}).find("key=value"), std::string::npos);
   EXPECT_NE(errorOf("", {"planner.ties=fastest"}).find("planner.ties must be 'dijkstra' or 'cost-to-go', got 'fastest'"),
             std::string::npos);
+}
+
+// A missing input is io::FileNotFound (the Python module's FileNotFoundError), naming the file;
+// a file that exists but is wrong is not.
+TEST_F(ScenarioLoaderTest, MissingFilesAreFileNotFound) {
+  const std::string path = testing::writeTinyScenario(folder_);
+  const auto missing = [&](const std::string& scenario, const std::vector<std::string>& overrides) -> std::string {
+    try {
+      io::loadScenario(scenario, overrides);
+    } catch (const io::FileNotFound& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not FileNotFound: ") + e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(missing(path + ".gone", {}), path + ".gone: scenario file does not exist");
+  EXPECT_NE(missing(path, {"map.file=missing.png"}).find("missing.png: map file does not exist"), std::string::npos);
+  EXPECT_EQ(missing(path, {"templates=/nonexistent.txt"}), "/nonexistent.txt: template codebook file does not exist");
+  EXPECT_NE(missing(path, {"actor.start=[40, 0]"}).find("not FileNotFound: "), std::string::npos);
 }
 
 // Regressions found by tests/fuzz/scenario_yaml: both used to escape without naming the file, the

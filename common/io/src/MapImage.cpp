@@ -32,7 +32,7 @@ std::optional<GridShape> pngSize(const std::string& path) {
 }
 
 GridMap loadMapImage(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": map file does not exist");
+  if (!std::filesystem::exists(path)) throw FileNotFound(path + ": map file does not exist");
   if (const std::optional<GridShape> size = pngSize(path)) checkMapFitsInMemory(*size, processMemoryLimit(), path);
   const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error(path + ": not a readable image (expected a grayscale PNG)");

@@ -20,16 +20,44 @@ nlohmann::json gapsJson(const std::vector<StepRange>& gaps) {
 
 }  // namespace
 
+const std::vector<StepColumn>& stepColumns() {
+  using S = const StepRecord&;
+  static const std::vector<StepColumn> columns = {
+      {"step", [](S s) -> long long { return s.step; }, nullptr},
+      {"actor_row", [](S s) -> long long { return s.actorPosition.row; }, nullptr},
+      {"actor_col", [](S s) -> long long { return s.actorPosition.col; }, nullptr},
+      {"goal_row", [](S s) -> long long { return s.goal.row; }, nullptr},
+      {"goal_col", [](S s) -> long long { return s.goal.col; }, nullptr},
+      {"sensor_row", [](S s) -> long long { return s.sensorPosition.row; }, nullptr},
+      {"sensor_col", [](S s) -> long long { return s.sensorPosition.col; }, nullptr},
+      {"theta", [](S s) -> long long { return s.theta; }, nullptr},
+      {"k", [](S s) -> long long { return s.k; }, nullptr},
+      {"bits", [](S s) -> long long { return s.bits; }, nullptr},
+      {"cdr_bytes", [](S s) -> long long { return static_cast<long long>(s.cdrBytes); }, nullptr},
+      {"packed_bytes", [](S s) -> long long { return static_cast<long long>(s.packedBytes); }, nullptr},
+      {"decoder_ms", nullptr, [](S s) { return s.decoderMs; }},
+      {"encoder_ms", nullptr, [](S s) { return s.encoderMs; }},
+      {"planner_ms", nullptr, [](S s) { return s.plannerMs; }},
+      {"entered_cost", nullptr, [](S s) { return s.enteredCost; }},
+      {"exchange", [](S s) -> long long { return s.informed ? 1 : 0; }, nullptr},
+      {"interval", [](S s) -> long long { return s.interval; }, nullptr},
+  };
+  return columns;
+}
+
 std::string stepsCsv(const std::vector<StepRecord>& steps) {
+  const std::vector<StepColumn>& columns = stepColumns();
   std::ostringstream out;
   out << std::setprecision(10);
-  out << "step,actor_row,actor_col,goal_row,goal_col,sensor_row,sensor_col,theta,k,bits,cdr_bytes,packed_bytes,"
-         "decoder_ms,encoder_ms,planner_ms,entered_cost,exchange,interval\n";
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name;
+  out << '\n';
   for (const StepRecord& s : steps) {
-    out << s.step << ',' << s.actorPosition.row << ',' << s.actorPosition.col << ',' << s.goal.row << ',' << s.goal.col << ','
-        << s.sensorPosition.row << ',' << s.sensorPosition.col << ',' << s.theta << ',' << s.k << ',' << s.bits << ','
-        << s.cdrBytes << ',' << s.packedBytes << ',' << s.decoderMs << ',' << s.encoderMs << ',' << s.plannerMs << ','
-        << s.enteredCost << ',' << (s.informed ? 1 : 0) << ',' << s.interval << '\n';
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c) out << ',';
+      if (columns[c].integer) out << columns[c].integer(s);
+      else out << columns[c].real(s);
+    }
+    out << '\n';
   }
   return out.str();
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/Fnv1a.hpp"
 #include "mapcomm/io/MapImage.hpp"
 
@@ -173,7 +174,7 @@ const std::vector<std::string>& scenarioKeys() { return kKeys; }
 
 LoadedScenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   const auto loadStart = std::chrono::steady_clock::now();
-  if (!fs::exists(path)) throw std::runtime_error(path + ": scenario file does not exist");
+  if (!fs::exists(path)) throw FileNotFound(path + ": scenario file does not exist");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -241,7 +242,9 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   s.bits.value = get<int>(root, "bits.value", s.bits.value, path, "an integer");
   s.bits.index = get<int>(root, "bits.index", s.bits.index, path, "an integer");
 
-  LoadedScenario loaded{s, loadMapImage(s.mapFile), Codebook::load(s.templatesFile), 0};
+  GridMap map = loadMapImage(s.mapFile);
+  if (!fs::exists(s.templatesFile)) throw FileNotFound(s.templatesFile + ": template codebook file does not exist");
+  LoadedScenario loaded{s, std::move(map), Codebook::load(s.templatesFile), 0};
   validateScenario(loaded.scenario, loaded.map, loaded.codebook);
 
   const auto hashStart = std::chrono::steady_clock::now();

@@ -3,9 +3,17 @@
 // program makes before any work.
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 namespace mapcomm::io {
+
+/// An input file (scenario, map, codebook) that does not exist; what() names it. A runtime_error,
+/// so the programs report it like any other; the Python module raises FileNotFoundError.
+class FileNotFound : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Writes `bytes` to `path` through a temporary file beside it (`path` + ".tmp") and a rename,
 /// so that a reader never sees a half-written file. Throws std::runtime_error naming the file.

@@ -33,6 +33,17 @@ struct RunOutput {
   RunSource source;
 };
 
+/// One column of steps.csv: its name and its value in a StepRecord, an integer or a real
+/// number (written with 10 significant digits); exactly one of the two is set.
+struct StepColumn {
+  const char* name;
+  long long (*integer)(const StepRecord&);
+  double (*real)(const StepRecord&);
+};
+/// steps.csv's columns, in order: the one list of their names (the Python module's steps arrays
+/// are named and filled from it too).
+const std::vector<StepColumn>& stepColumns();
+
 /// steps.csv's text.
 std::string stepsCsv(const std::vector<StepRecord>& steps);
 /// estimate.csv: `values` (row-major over `grid`) as rows x cols numbers.
