@@ -25,6 +25,9 @@ add_library(mapcomm_core
 )
 target_include_directories(mapcomm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
+# Position-independent: the Python module (python/) links the core and io into a shared library.
+# Always on, so the programs' code does not depend on whether pybind11 is installed.
+set_target_properties(mapcomm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Adapters to files: YAML scenarios, map images, the journal, the text result files (OpenCV for
 # the map images, yaml-cpp, nlohmann-json).
@@ -39,6 +42,7 @@ add_library(mapcomm_io
 target_include_directories(mapcomm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 find_package(ZLIB REQUIRED)  # CRC-32 of the journal's records
 target_link_libraries(mapcomm_io PUBLIC mapcomm_core PRIVATE ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)
+set_target_properties(mapcomm_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qp/CMakeLists.txt)
   add_subdirectory(qp)
