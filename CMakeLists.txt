@@ -48,6 +48,7 @@ add_subdirectory(runtime)    # journals, the DDS link, replay: what only the two
 add_subdirectory(actor)
 add_subdirectory(sensor)
 add_subdirectory(tools)
+add_subdirectory(python)     # the Python module mapcomm (pybind11), if found
 
 if(MAPCOMM_BUILD_TESTS)
   enable_testing()

@@ -10,7 +10,7 @@ target_compile_definitions(mapcomm_core_tests PRIVATE MAPCOMM_SOURCE_DIR="${PROJ
 gtest_discover_tests(mapcomm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # fuzz: the corpus replay of every fuzz harness (with MAPCOMM_FUZZ the top level adds it instead).
-set(MAPCOMM_TEST_SUITES transport app view prepare_map integration qp payload docker interop)
+set(MAPCOMM_TEST_SUITES transport app view prepare_map integration qp payload docker interop python)
 if(NOT MAPCOMM_FUZZ)
   list(APPEND MAPCOMM_TEST_SUITES fuzz)
 endif()
