@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #include "mapcomm/core/BitPacking.hpp"
 #include "mapcomm/core/PayloadCoding.hpp"
@@ -119,6 +120,15 @@ void SensorAgent::addActorOverlap(ActorLinkState& link, const std::vector<int>& 
   }
 }
 
+void SensorAgent::forceTemplate(std::optional<int> theta) {
+  if (theta && !sendsTemplateIndex(framework_))
+    throw std::invalid_argument("the " + toString(framework_) + " framework sends no template index: its Sensor sends the full resolution");
+  if (theta && (*theta < 0 || *theta >= codebook_.size()))
+    throw std::out_of_range("template " + std::to_string(*theta) + " is not in the codebook (0.." +
+                            std::to_string(codebook_.size() - 1) + ")");
+  forcedTheta_ = theta;
+}
+
 AbstractionPacket SensorAgent::respond(const PlanPacket& plan, std::size_t actor) {
   ActorLinkState& link = actors_.at(actor);
   const ActorParams& actorParams = scenario_.actors.at(actor);
@@ -164,6 +174,7 @@ AbstractionPacket SensorAgent::respond(const PlanPacket& plan, std::size_t actor
       theta = wire.theta;
       interval = wire.interval;
     }
+    if (forcedTheta_) theta = *std::exchange(forcedTheta_, std::nullopt);
     lastCosts_ = std::move(choice.costs);
   } else {
     lastCosts_.clear();

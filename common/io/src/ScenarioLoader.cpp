@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/MapImage.hpp"
 #include "mapcomm/io/Sha256.hpp"
 
@@ -261,7 +262,7 @@ const std::vector<std::string>& scenarioKeys() { return kKeys; }
 
 LoadedScenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   const auto loadStart = std::chrono::steady_clock::now();
-  if (!fs::exists(path)) throw std::runtime_error(path + ": scenario file does not exist");
+  if (!fs::exists(path)) throw FileNotFound(path + ": scenario file does not exist");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -365,8 +366,13 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<std::stri
   s.bits.value = get<int>(root, "bits.value", s.bits.value, path, "an integer");
   s.bits.index = get<int>(root, "bits.index", s.bits.index, path, "an integer");
 
-  LoadedScenario loaded{s, loadMapImage(s.mapFile), {}, 0};
-  for (const SensorParams& sensor : s.sensors) loaded.codebooks.push_back(Codebook::load(sensor.templatesFile));
+  GridMap map = loadMapImage(s.mapFile);
+  LoadedScenario loaded{s, std::move(map), {}, 0};
+  for (const SensorParams& sensor : s.sensors) {
+    if (!fs::exists(sensor.templatesFile))
+      throw FileNotFound(sensor.templatesFile + ": template codebook file does not exist");
+    loaded.codebooks.push_back(Codebook::load(sensor.templatesFile));
+  }
   validateScenario(loaded.scenario, loaded.map, loaded.codebooks);
 
   const auto hashStart = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 // Sensor's PlanResponder, as over DDS, and nothing is ever lost, so every exchange is Applied.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "mapcomm/core/PlanResponder.hpp"
@@ -39,6 +40,8 @@ class InProcessSensorChannel : public SensorChannel {
   ExchangeResult exchange(const PlanFrame& frame, const Apply& apply) override;
   bool probe(const PlanFrame&) override { return true; }
   void farewell(const PlanFrame& finished, bool waitForBye) override;
+  /// The Sensor's template for its next exchange instead of its own choice (SensorAgent::forceTemplate).
+  void forceTemplate(std::optional<int> theta) { sensor_.forceTemplate(theta); }
 
  private:
   SensorAgent& sensor_;

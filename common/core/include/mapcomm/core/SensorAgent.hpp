@@ -53,6 +53,13 @@ class SensorAgent {
   /// after the last step answered (an Actor that went on without this Sensor: the steps between
   /// are sensed, the unacknowledged abstraction dropped).
   AbstractionPacket respond(const PlanPacket& plan, std::size_t actor = 0);
+  /// Makes the next respond() send template `theta` instead of the encoder's choice, once; off
+  /// (std::nullopt) by default, so runs are the framework's own. For experiments on template
+  /// policies (the Python module's Mission.step(template=i)). The selection still runs, so
+  /// lastCosts() are that exchange's J(theta); in ASW the interval stays the one the encoder
+  /// chose for its own theta. Throws std::invalid_argument in FI (no template index on the wire)
+  /// and std::out_of_range if `theta` is not an index of the codebook.
+  void forceTemplate(std::optional<int> theta);
 
   double lastEncoderMs() const { return lastEncoderMs_; }
   int lastTheta() const { return lastTheta_; }
@@ -101,6 +108,7 @@ class SensorAgent {
   PeerAbstractionLookup peers_;
   double lastEncoderMs_ = 0.0;
   int lastTheta_ = -1;
+  std::optional<int> forcedTheta_;  // forceTemplate: the next respond's template
   std::vector<double> lastCosts_;
 };
 

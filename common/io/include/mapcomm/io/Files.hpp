@@ -17,6 +17,13 @@ class MachineFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An input file (scenario, map, codebook) that does not exist; what() names it. A runtime_error,
+/// so the programs report it like any other; the Python module raises FileNotFoundError.
+class FileNotFound : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes `bytes` to `path` through a temporary file beside it (`path` + ".tmp") and a rename,
 /// so that a reader never sees a half-written file. Throws MachineFailure naming the file and the
 /// system's reason (e.g. "No space left on device"); the temporary file is removed then.
