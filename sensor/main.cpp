@@ -67,9 +67,10 @@ int run(const app::RunOptions& options) {
     mine.step = sensor.nextExchange();
     app::logInfo("replayed " + std::to_string(steps.size()) + " answered plans; next step " + std::to_string(mine.step));
   }
+  std::unique_ptr<transport::DdsSession> session;  // its datagrams go into the results
   auto writeOutput = [&](bool lostActor, int foreign) {
     io::writeSensorOutput(options.outDir, {mine.framework, options.seed, steps, counters.rejected, counters.duplicates,
-                                           counters.resends, foreign, lostActor});
+                                           counters.resends, foreign, lostActor, session ? session->wireCounts() : std::nullopt});
   };
   if (resumed.actorFinished) {  // the run was over: only the results were missing
     writeOutput(false, 0);
@@ -77,25 +78,25 @@ int run(const app::RunOptions& options) {
               << " abstractions sent; results in " << options.outDir << std::endl;
     return 0;
   }
-  transport::DdsSession session(transport::Role::Sensor,
-                                transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
+  session = std::make_unique<transport::DdsSession>(
+      transport::Role::Sensor, transport::resolveDdsConfig({options.domain, options.profile, options.peers, options.session, options.security}));
   const milliseconds handshakeTimeout = toMilliseconds(options.handshakeTimeoutSeconds);
   const std::uint32_t onlyPartner = resumed.paired ? resumed.paired->partnerNonce : 0;
   const transport::HandshakeResult hello =
-      transport::handshake(session, mine, Wait::atMost(handshakeTimeout, app::stopRequested), onlyPartner);
+      transport::handshake(*session, mine, Wait::atMost(handshakeTimeout, app::stopRequested), onlyPartner);
   counters.rejected += hello.malformedHellos;
   switch (hello.outcome) {
     case transport::HandshakeOutcome::Accepted:
       break;
     case transport::HandshakeOutcome::Refused:
       app::logError("refusing the Actor: " + hello.refusal);
-      writeOutput(false, session.foreignSamples());
+      writeOutput(false, session->foreignSamples());
       return 2;
     case transport::HandshakeOutcome::Stopped:
-      writeOutput(false, session.foreignSamples());
+      writeOutput(false, session->foreignSamples());
       return 130;
     case transport::HandshakeOutcome::NoPeer:
-      writeOutput(true, session.foreignSamples());
+      writeOutput(true, session->foreignSamples());
       app::logError("no Actor answered within " + formatNumber(options.handshakeTimeoutSeconds) + " s" +
                     (resumed.paired ? " (the one this run was paired with)" : ""));
       return 3;
@@ -106,20 +107,20 @@ int run(const app::RunOptions& options) {
                           runtime::encodeRecord(runtime::PairedRecord{hello.peer.nonce, hello.session, hello.peer.seed}));
   app::logInfo("Actor found (session " + std::to_string(hello.session) + "); flying " + std::to_string(sensor.horizon()) +
                " steps" + (journal.resumed ? ", resuming at step " + std::to_string(mine.step) : std::string()));
-  if (options.waitForReaders > 1 && !session.waitForReaders(options.waitForReaders, Wait::atMost(handshakeTimeout, app::stopRequested)))
+  if (options.waitForReaders > 1 && !session->waitForReaders(options.waitForReaders, Wait::atMost(handshakeTimeout, app::stopRequested)))
     app::logWarn("fewer than " + std::to_string(options.waitForReaders) + " readers of the abstraction topic matched; going on");
 
   const milliseconds peerTimeout = toMilliseconds(options.peerTimeoutSeconds);
   const milliseconds resend = toMilliseconds(scenario.channel.resendSeconds);
   const milliseconds farewellLinger = 4 * resend;  // after the finished plan: answer its resends
   const milliseconds watchPeriod = 2 * resend;     // while no plan comes: how often to look for a restarted Actor
-  transport::PartnerWatch watch(session, hello.mine, hello.peer.nonce, hello.session, hello.peerKey);
+  transport::PartnerWatch watch(*session, hello.mine, hello.peer.nonce, hello.session, hello.peerKey);
   milliseconds backstop = 2 * resend;        // doubles after each unprompted resend
   auto resendAt = steady_clock::time_point::max();  // armed by a send (not by a replay)
   auto lastPlan = steady_clock::now();
   bool lostActor = false;
   auto sendAbstraction = [&](const AbstractionPacket& packet) {
-    session.sendAbstraction(packet);
+    session->sendAbstraction(packet);
     resendAt = steady_clock::now() + backstop;
   };
   while (!app::stopRequested()) {
@@ -128,7 +129,7 @@ int run(const app::RunOptions& options) {
     const bool actorFinished = responder.actorFinished();
     const auto idleLimit = lastPlan + (actorFinished ? farewellLinger : peerTimeout);
     const auto until = std::min({resendAt, idleLimit, steady_clock::now() + watchPeriod});
-    const transport::ReceiveStatus status = session.receivePlan(frame, Wait{until, app::stopRequested});
+    const transport::ReceiveStatus status = session->receivePlan(frame, Wait{until, app::stopRequested});
     if (status.code == ReceiveCode::Stopped) break;
     if (status.code == ReceiveCode::Timeout) {
       if (!actorFinished && watch.poll(Wait::atMost(watchPeriod, app::stopRequested))) {
@@ -170,7 +171,7 @@ int run(const app::RunOptions& options) {
       case PlanReply::Kind::Bye:
         lastPlan = steady_clock::now();
         if (reply.firstBye) journal.writer.append(static_cast<std::uint8_t>(runtime::SensorRecord::Finished), {});
-        session.sendAbstraction(reply.packet);  // bye; again for every resent finished plan
+        session->sendAbstraction(reply.packet);  // bye; again for every resent finished plan
         continue;
       case PlanReply::Kind::Resend:  // our abstraction was lost: send it again as it was
         lastPlan = steady_clock::now();
@@ -194,11 +195,11 @@ int run(const app::RunOptions& options) {
     sendAbstraction(packet);
     runtime::crashPoint("sent", packet.step);
     steps.push_back(io::SensorStepRecord{packet.step, sensor.positions()[packet.step], sensor.lastTheta(), packet.payload.size(),
-                               session.lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
+                               session->lastSentAbstractionBytes(), sensor.lastEncoderMs(), sensor.lastCosts()});
     app::logDebug("answered step " + std::to_string(packet.step) + " theta " + std::to_string(sensor.lastTheta()));
   }
   counters.rejected += watch.malformedHellos();
-  writeOutput(lostActor, session.foreignSamples());
+  writeOutput(lostActor, session->foreignSamples());
   app::logInfo("journal: " + runtime::journalCost(journal.writer));
   if (app::stopRequested()) {
     std::cout << "mapcomm-sensor: interrupted after " << steps.size() << " abstractions" << std::endl;

@@ -256,7 +256,7 @@ void DdsSession::Impl::createParticipant(const DdsConfig& config) {
     qos.wire_protocol().builtin.initialPeersList.push_back(locator);
   }
   // No 60-byte statistics submessage in any datagram, smaller announcements (see the header).
-  stripStatistics(qos);
+  wireCounter = stripStatistics(qos);
   // DDS-Security (docs/security.md): the files are checked first, so an error names the bad one.
   if (!config.securityDir.empty()) addSecurityProperties(resolveSecurityFiles(config.securityDir, toString(role)), qos);
   staticDiscovery = usesStaticDiscovery(qos);
@@ -363,6 +363,21 @@ void DdsSession::Impl::enable(const std::string& partition) {
       throw std::runtime_error("DDS: cannot create the reader of " + topicName(topic) + whatFastDdsSaid());
   }
   ownPrefix = participant->guid().guidPrefix;
+  // The endpoints have their ids now (enabled); no data endpoint has sent anything yet (nothing
+  // was written, and no peer is matched before its first announcement has been received).
+  if (wireCounter) {
+    std::vector<EntityId> data;
+    for (Topic topic : {Topic::Abstraction, Topic::Plan}) {
+      const auto add = [&data](const eprosima::fastrtps::rtps::EntityId_t& id) {
+        EntityId e{};
+        std::copy(id.value, id.value + e.size(), e.begin());
+        data.push_back(e);
+      };
+      if (writers[topicIndex(topic)] != nullptr) add(writers[topicIndex(topic)]->guid().entityId);
+      if (readers[topicIndex(topic)] != nullptr) add(readers[topicIndex(topic)]->guid().entityId);
+    }
+    wireCounter->setDataEndpoints(std::move(data));
+  }
 }
 
 fdds::DataWriter* DdsSession::Impl::writer(Topic topic, const char* operation) const {
@@ -535,6 +550,10 @@ bool DdsSession::flush(std::chrono::milliseconds timeout) {
 }
 
 int DdsSession::foreignSamples() const { return impl_->foreign; }
+std::optional<WireCounts> DdsSession::wireCounts() const {
+  if (!impl_->wireCounter) return std::nullopt;
+  return impl_->wireCounter->counts();
+}
 std::size_t DdsSession::lastSentAbstractionBytes() const { return impl_->lastSentAbstraction; }
 std::size_t DdsSession::lastReceivedAbstractionBytes() const { return impl_->lastReceivedAbstraction; }
 

@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "mapcomm/transport/DdsSession.hpp"
+#include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 
 namespace mapcomm::transport {
 
@@ -103,6 +104,8 @@ struct DdsSession::Impl {
   std::optional<GuidPrefix_t> partner;
   std::uint32_t session = 0;
   int foreign = 0;
+
+  std::shared_ptr<WireCounter> wireCounter;  // null: no UDPv4 transport, nothing counted
 
   std::atomic<std::size_t> lastSentAbstraction{0};
   std::atomic<std::size_t> lastReceivedAbstraction{0};

@@ -106,4 +106,33 @@ bool isParticipantAnnouncement(const std::uint8_t* buffer, std::size_t length) {
   return scanRtpsMessage(buffer, length).participantAnnouncement;
 }
 
+bool sentByEndpoint(const std::uint8_t* buffer, std::size_t length, const std::vector<EntityId>& own) {
+  // Offset of the sending endpoint's id from the submessage's first byte (its header included).
+  const auto senderIdOffset = [](std::uint8_t id) -> std::size_t {
+    switch (id) {
+      case 0x15:  // DATA: extraFlags (2), octetsToInlineQos (2), readerId, writerId
+      case 0x16:  // DATA_FRAG: the same
+        return kSubmessageHeaderSize + 8;
+      case 0x07:  // HEARTBEAT: readerId, writerId
+      case 0x08:  // GAP: readerId, writerId
+      case 0x13:  // HEARTBEAT_FRAG: readerId, writerId
+        return kSubmessageHeaderSize + 4;
+      case 0x06:  // ACKNACK: readerId, writerId
+      case 0x12:  // NACK_FRAG: readerId, writerId
+        return kSubmessageHeaderSize;
+      default:
+        return 0;  // no endpoint id
+    }
+  };
+  bool found = false;
+  const bool ok = walk(buffer, length, [&](std::uint8_t id, Span span) {
+    const std::size_t offset = senderIdOffset(id);
+    if (found || offset == 0 || span.end - span.begin < offset + 4) return;
+    for (const EntityId& e : own) {
+      if (std::memcmp(buffer + span.begin + offset, e.data(), e.size()) == 0) found = true;
+    }
+  });
+  return ok && found;
+}
+
 }  // namespace mapcomm::transport

@@ -1,7 +1,6 @@
 #include "mapcomm/transport/StatisticsStrippingTransport.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <vector>
 
 #include <fastdds/rtps/network/SenderResource.h>
@@ -10,13 +9,28 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
-#include "mapcomm/transport/RtpsStatisticsFilter.hpp"
-
 namespace mapcomm::transport {
 
 namespace frtps = eprosima::fastdds::rtps;
 using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::octet;
+
+void WireCounter::setDataEndpoints(std::vector<EntityId> ids) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  dataEndpoints_ = std::move(ids);
+}
+
+void WireCounter::count(const std::uint8_t* buffer, std::size_t length, std::size_t destinations) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  WireTally& tally = sentByEndpoint(buffer, length, dataEndpoints_) ? counts_.data : counts_.discovery;
+  tally.datagrams += destinations;
+  tally.bytes += destinations * (length + kIpv4UdpHeaderBytes);
+}
+
+WireCounts WireCounter::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counts_;
+}
 
 StatisticsStrippingTransportDescriptor::StatisticsStrippingTransportDescriptor(
     std::shared_ptr<frtps::TransportDescriptorInterface> lowLevel)
@@ -40,43 +54,45 @@ bool StatisticsStrippingTransport::send(eprosima::fastrtps::rtps::SenderResource
       !announced_.exchange(true)) {
     return true;  // not sent: see skipFirstAnnouncement() in the header
   }
-  // An announcement goes to the destinations less this participant's own ports on loopback (see
-  // the header). Only announcements: with intraprocess delivery off, the participant's own
-  // readers do receive its other messages through these ports.
+  // The destinations, once through (the caller's iterator is consumed, as the wrapped transport
+  // would): announcements lose this participant's own ports on loopback (see the header; only
+  // announcements: with intraprocess delivery off, the participant's own readers do receive its
+  // other messages through these ports), and the UDPv4 ones are counted.
   thread_local std::vector<eprosima::fastrtps::rtps::Locator_t> destinations;
-  std::optional<frtps::Locators> begin, end;
-  if (scan.participantAnnouncement) {
-    destinations.clear();
-    {
-      std::lock_guard<std::mutex> lock(portsMutex_);
-      for (auto& it = *destinationLocatorsBegin; it != *destinationLocatorsEnd; ++it) {
-        const eprosima::fastrtps::rtps::Locator_t& locator = *it;
-        if (!(IPLocator::isLocal(locator) && ownUnicastPorts_.count(locator.port) > 0)) destinations.push_back(locator);
-      }
+  destinations.clear();
+  std::size_t udp = 0;
+  {
+    std::lock_guard<std::mutex> lock(portsMutex_);
+    for (auto& it = *destinationLocatorsBegin; it != *destinationLocatorsEnd; ++it) {
+      const eprosima::fastrtps::rtps::Locator_t& locator = *it;
+      if (scan.participantAnnouncement && IPLocator::isLocal(locator) && ownUnicastPorts_.count(locator.port) > 0) continue;
+      destinations.push_back(locator);
+      if (locator.kind == LOCATOR_KIND_UDPv4) ++udp;
     }
-    if (destinations.empty()) return true;
-    begin.emplace(destinations.cbegin());
-    end.emplace(destinations.cend());
-    destinationLocatorsBegin = &*begin;
-    destinationLocatorsEnd = &*end;
   }
+  if (destinations.empty()) return true;
+  frtps::Locators begin(destinations.cbegin());
+  frtps::Locators end(destinations.cend());
 
+  const octet* message = sendBuffer;
+  std::size_t length = sendBufferSize;
   if (scan.wellFormed && scan.statistics > 0) {
     // The buffer belongs to the caller (and is const): strip a copy. send() runs on several
     // threads at once (writers, the event thread), hence one buffer per thread.
     thread_local std::vector<octet> stripped;
     stripped.assign(sendBuffer, sendBuffer + sendBufferSize);
-    const std::size_t length = stripStatisticsSubmessages(stripped.data(), stripped.size());
+    const std::size_t strippedLength = stripStatisticsSubmessages(stripped.data(), stripped.size());
     // The UDP transport below fills a statistics submessage it believes to be the last 60 bytes
     // (it only checks one byte); if the stripped message happens to look like that, it would
     // overwrite real bytes. Rare (byte length-60 must be 0x80): send the original then.
-    if (!lowLevelTransportWouldOverwrite(stripped.data(), length)) {
-      return lowSenderResource->send(stripped.data(), static_cast<uint32_t>(length), destinationLocatorsBegin,
-                                     destinationLocatorsEnd, timeout);
+    if (!lowLevelTransportWouldOverwrite(stripped.data(), strippedLength)) {
+      message = stripped.data();
+      length = strippedLength;
     }
   }
-  return lowSenderResource->send(sendBuffer, sendBufferSize, destinationLocatorsBegin, destinationLocatorsEnd,
-                                 timeout);
+  const bool sent = lowSenderResource->send(message, static_cast<uint32_t>(length), &begin, &end, timeout);
+  if (sent) descriptor_.counter->count(message, length, udp);
+  return sent;
 }
 
 bool StatisticsStrippingTransport::OpenInputChannel(const eprosima::fastrtps::rtps::Locator_t& locator,
@@ -135,10 +151,19 @@ bool skipFirstAnnouncement(eprosima::fastdds::dds::DomainParticipantQos& qos) {
   return any;
 }
 
-void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+std::shared_ptr<WireCounter> stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos) {
   stripStatisticsOnUserTransports(qos);
   dropStatisticsPhysicalDataProperties(qos);
   skipFirstAnnouncement(qos);
+  // One counter for all of the participant's wrapped transports.
+  std::shared_ptr<WireCounter> counter;
+  for (auto& descriptor : qos.transport().user_transports) {
+    if (auto wrapped = std::dynamic_pointer_cast<StatisticsStrippingTransportDescriptor>(descriptor)) {
+      if (!counter) counter = wrapped->counter;
+      wrapped->counter = counter;
+    }
+  }
+  return counter;
 }
 
 }  // namespace mapcomm::transport

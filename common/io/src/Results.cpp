@@ -92,6 +92,21 @@ std::string runSourceJson(const RunOutput& output) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+// The wire_* keys of a program's summary (README "Results"), if it counted any.
+template <typename Json>
+void addWireCounts(Json& j, const std::optional<WireCounts>& wire) {
+  if (!wire) return;
+  const WireTally total = wire->total();
+  j["wire_datagrams_sent"] = total.datagrams;
+  j["wire_bytes_sent"] = total.bytes;
+  j["wire_datagrams_sent_discovery"] = wire->discovery.datagrams;
+  j["wire_bytes_sent_discovery"] = wire->discovery.bytes;
+  j["wire_datagrams_sent_data"] = wire->data.datagrams;
+  j["wire_bytes_sent_data"] = wire->data.bytes;
+}
+}  // namespace
+
 std::string summaryJson(const RunOutput& output) {
   const RunSummary& s = output.summary;
   nlohmann::json j = {
@@ -122,6 +137,7 @@ std::string summaryJson(const RunOutput& output) {
     j["actor"] = scenario.actors.at(output.actor).id;
     j["sensors"] = perSensorJson(output.steps, scenario);
   }
+  addWireCounts(j, output.wire);
   return j.dump(2) + "\n";
 }
 
@@ -165,7 +181,7 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
   }
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "sensor_steps.csv").string(), csv.str());
-  const nlohmann::ordered_json j = {
+  nlohmann::ordered_json j = {
       {"framework", output.framework},
       {"seed", output.seed},
       {"messages_sent", output.steps.size()},
@@ -176,6 +192,7 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
       {"lost_actor", output.lostActor},
       {"encoder_ms", percentilesJson(percentiles(encoder))},
   };
+  addWireCounts(j, output.wire);
   writeFileAtomically((dir / "sensor_summary.json").string(), j.dump(2) + "\n");
 }
 

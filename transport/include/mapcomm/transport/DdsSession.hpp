@@ -32,6 +32,7 @@
 #include <string>
 
 #include "mapcomm/core/Messages.hpp"
+#include "mapcomm/core/WireCounts.hpp"
 #include "mapcomm/transport/DdsConfig.hpp"
 #include "mapcomm/transport/Hello.hpp"
 
@@ -118,6 +119,12 @@ class DdsSession {
   /// Data samples dropped because they carried another session id or came from a participant
   /// other than the partner.
   int foreignSamples() const;
+
+  /// Every datagram this session's participant has sent so far, counted by its UDPv4 transport
+  /// (StatisticsStrippingTransport.hpp, WireCounter: IPv4 bytes, discovery and data). Empty if the
+  /// profile has no UDPv4 user transport (shm.xml, builtin transports): nothing is counted then.
+  /// Callable from any thread.
+  std::optional<WireCounts> wireCounts() const;
 
   /// CDR size in bytes (serializedSize(), incl. the 4-byte encapsulation) of the last abstraction
   /// sample sent / received (including malformed ones received); 0 before the first.

@@ -15,8 +15,10 @@
 // and octetsToNextHeader bytes of body. octetsToNextHeader == 0 means "the submessage extends
 // to the end of the message", except for PAD (0x01) and INFO_TS (0x09), where it means an
 // empty body (an INFO_TS with the I flag has none and need not be last).
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace mapcomm::transport {
 
@@ -62,5 +64,15 @@ bool lowLevelTransportWouldOverwrite(const std::uint8_t* buffer, std::size_t len
 /// DATA submessage (id 0x15) of the SPDP participant writer (writerEntityId 0x000100c2, RTPS
 /// 2.x 9.3.1.3): a participant announcement, DATA(p) or its dispose DATA(p[UD]).
 bool isParticipantAnnouncement(const std::uint8_t* buffer, std::size_t length);
+
+/// An RTPS entity id (RTPS 2.x 9.3.1.2: entityKey 3 bytes, entityKind 1 byte), as on the wire.
+using EntityId = std::array<std::uint8_t, 4>;
+
+/// True if `buffer` is a well-formed RTPS message from Fast DDS (scanRtpsMessage) with a
+/// submessage sent by one of the endpoints `own` of the sending participant: the writerId of a
+/// DATA (0x15), DATA_FRAG (0x16), HEARTBEAT (0x07), GAP (0x08) or HEARTBEAT_FRAG (0x13), or the
+/// readerId of an ACKNACK (0x06) or NACK_FRAG (0x12) (RTPS 2.x 8.3.7). A submessage too short to
+/// hold the id does not match.
+bool sentByEndpoint(const std::uint8_t* buffer, std::size_t length, const std::vector<EntityId>& own);
 
 }  // namespace mapcomm::transport

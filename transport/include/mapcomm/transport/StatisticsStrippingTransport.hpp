@@ -12,6 +12,9 @@
 // participant ids 0 and 1) include the participant's own port, so without this each
 // announcement of the pair would also go to itself: about 1.8 KB of a Mars run.
 //
+// It counts every datagram it hands to the wrapped transport (WireCounter below), so that a
+// program knows the bytes it put on the wire without a packet capture.
+//
 // Use: take the participant QoS from the XML profile, then call stripStatistics(qos) before
 // create_participant(domain, qos).
 #include <atomic>
@@ -19,12 +22,41 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/ChainingTransport.h>
 #include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 
+#include "mapcomm/core/WireCounts.hpp"
+#include "mapcomm/transport/RtpsStatisticsFilter.hpp"
+
 namespace mapcomm::transport {
+
+/// The datagrams a participant's transports sent (WireCounts). Shared by the descriptor, the
+/// transports Fast DDS creates from it and the session that reads it; thread-safe (send() runs on
+/// several threads at once).
+///
+/// A datagram is counted when the wrapped transport accepted it, once per UDPv4 destination
+/// locator, with the RTPS message's length after stripping + kIpv4UdpHeaderBytes. That is what
+/// the wire carries when the transport has one output socket (an interfaceWhiteList of one
+/// address, as in every loopback profile); with several interfaces and no whitelist
+/// (two-host.xml), Fast DDS may send a multicast datagram once per interface, and it is counted
+/// once per sending socket the same way, but a unicast one could be counted once per socket too.
+class WireCounter {
+ public:
+  /// From now on, datagrams with a submessage of one of `ids` (the participant's own Plan and
+  /// Abstraction endpoints, sentByEndpoint) are data, the others discovery.
+  void setDataEndpoints(std::vector<EntityId> ids);
+  /// Counts `destinations` datagrams of the RTPS message `buffer[0, length)`.
+  void count(const std::uint8_t* buffer, std::size_t length, std::size_t destinations);
+  WireCounts counts() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<EntityId> dataEndpoints_;
+  WireCounts counts_;
+};
 
 /// Descriptor of a StatisticsStrippingTransport around `low_level_descriptor`. It copies the
 /// wrapped descriptor's maxMessageSize and maxInitialPeersRange (ChainingTransportDescriptor).
@@ -36,6 +68,8 @@ struct StatisticsStrippingTransportDescriptor : public eprosima::fastdds::rtps::
 
   /// Do not send the participant's first announcement (see skipFirstAnnouncement below).
   bool skipFirstAnnouncement = false;
+  /// Where the transport counts what it sends (never null; copies of the descriptor share it).
+  std::shared_ptr<WireCounter> counter = std::make_shared<WireCounter>();
 };
 
 /// The transport: send() strips the statistics submessages, receive() forwards unchanged.
@@ -106,7 +140,10 @@ std::size_t dropStatisticsPhysicalDataProperties(eprosima::fastdds::dds::DomainP
 /// the first one a peer hears is sent when the participant listens.
 bool skipFirstAnnouncement(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
-/// All of the above: the one call for a participant QoS taken from an XML profile.
-void stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos);
+/// All of the above: the one call for a participant QoS taken from an XML profile. Returns the
+/// counter of the wrapped transports (one, shared by all of them), or null if no transport was
+/// wrapped (no UDPv4 user transport: shared memory only, or the builtin transports), in which
+/// case nothing is counted.
+std::shared_ptr<WireCounter> stripStatistics(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace mapcomm::transport

@@ -8,6 +8,7 @@
 #include "mapcomm/core/StepRecord.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/core/WireCounts.hpp"
 #include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -31,6 +32,9 @@ struct RunOutput {
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
   std::optional<std::uint32_t> sensorSeed;  // the paired Sensor's seed (DDS runs)
   std::size_t actor = 0;                    // the Actor's index in the scenario's team
+  // What the Actor program put on the wire (DdsSession::wireCounts); empty in-process (no wire)
+  // and with a profile without UDP, and then summary.json has no wire_* key.
+  std::optional<WireCounts> wire;
   RunSource source;
 };
 
@@ -65,6 +69,7 @@ struct SensorOutput {
   int abstractionResends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
   int foreignSamples = 0;
   bool lostActor = false;
+  std::optional<WireCounts> wire;  // as RunOutput::wire, of the Sensor program
 };
 
 /// The Sensor's side: sensor_steps.csv and sensor_summary.json (last) in `folder`.
