@@ -212,7 +212,10 @@ int run(const app::RunOptions& options) {
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
   output.source = {&loaded, options.scenarioFile, options.overrides};
-  if (session) output.wire = session->wireCounts();
+  if (session) {  // the run's last datagram is the participant's dispose: count it too
+    session->close();
+    output.wire = session->wireCounts();
+  }
   const RunSummary summary = output.summary;
   view::writeRunOutput(options.outDir, grid, std::move(output));
   app::logInfo("journal: " + runtime::journalCost(journal.writer));

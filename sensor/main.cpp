@@ -68,7 +68,9 @@ int run(const app::RunOptions& options) {
     app::logInfo("replayed " + std::to_string(steps.size()) + " answered plans; next step " + std::to_string(mine.step));
   }
   std::unique_ptr<transport::DdsSession> session;  // its datagrams go into the results
+  // The last thing the program does with DDS: the session is closed (its dispose counted) first.
   auto writeOutput = [&](bool lostActor, int foreign) {
+    if (session) session->close();
     io::writeSensorOutput(options.outDir, {mine.framework, options.seed, steps, counters.rejected, counters.duplicates,
                                            counters.resends, foreign, lostActor, session ? session->wireCounts() : std::nullopt});
   };

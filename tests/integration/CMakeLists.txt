@@ -29,6 +29,7 @@ set(MAPCOMM_SYSTEM_TESTS
   secure_capture_no_plaintext
   secure_bad_files
   static_discovery_no_sedp
+  wire_bytes_counted
   sensor_resumed_same_result
   actor_resumed_same_result
   run_resume_same_result

@@ -12,6 +12,9 @@ chain (never guessing by offset). Used by the security system tests and measurem
                                       sensor; found from its plain Hello) sends to user ports:
                                       count and median/mean UDP payload bytes of those carrying
                                       a user sample that is not a Hello (plain DATA or SEC_BODY)
+  rtps_capture.py ipv4 PCAP           "datagrams N bytes B": the capture's IPv4/UDP packets and
+                                      their IPv4 bytes (the IP header's total length: IP + UDP
+                                      headers + RTPS message)
   rtps_capture.py kinds PCAP          count of each submessage kind
   rtps_capture.py endpoints PCAP      count of DATA / HEARTBEAT / ACKNACK / GAP submessages per
                                       class of the endpoint pair they name: spdp, sedp (the
@@ -36,6 +39,13 @@ def udp_payloads(path):
 
 def udp_datagrams(path):
     """Yields (destination port, udp payload bytes) of each IPv4/UDP packet of a classic pcap file."""
+    for _, port, payload in ipv4_udp_datagrams(path):
+        yield port, payload
+
+
+def ipv4_udp_datagrams(path):
+    """Yields (IPv4 total length, destination port, udp payload bytes) of each IPv4/UDP packet of a
+    classic pcap file."""
     with open(path, "rb") as f:
         head = f.read(24)
         if len(head) < 24:
@@ -67,7 +77,7 @@ def udp_datagrams(path):
                 continue
             ihl = (ip[0] & 0x0F) * 4
             udp = ip[ihl:]
-            yield struct.unpack(">H", udp[2:4])[0], udp[8:]
+            yield struct.unpack(">H", ip[2:4])[0], struct.unpack(">H", udp[2:4])[0], udp[8:]
 
 
 def submessages(payload):
@@ -141,6 +151,9 @@ def main():
         patterns = [bytes.fromhex(line.strip()) for line in open(sys.argv[3]) if line.strip()]
         blob = b"\n--\n".join(udp_payloads(path))
         print(sum(1 for x in patterns if x in blob))
+    elif mode == "ipv4":
+        lengths = [length for length, _, _ in ipv4_udp_datagrams(path)]
+        print(f"datagrams {len(lengths)} bytes {sum(lengths)}")
     elif mode == "kinds":
         counts = {}
         for p in udp_payloads(path):

@@ -468,6 +468,8 @@ DdsSession::DdsSession(Role role, const DdsConfig& config) : impl_(std::make_uni
 
 DdsSession::~DdsSession() = default;
 
+void DdsSession::close() { impl_->destroy(); }
+
 Role DdsSession::role() const { return impl_->role; }
 int DdsSession::domain() const { return impl_->domain; }
 ParticipantKey DdsSession::participantKey() const { return keyOf(impl_->ownPrefix); }

@@ -120,6 +120,12 @@ class DdsSession {
   /// other than the partner.
   int foreignSamples() const;
 
+  /// Deletes the participant and every endpoint (Fast DDS then sends the participant's dispose,
+  /// DATA(p[UD]), which wireCounts() includes afterwards). After close() only role(), domain(),
+  /// participantKey(), foreignSamples(), the last*Bytes() and wireCounts() may be called; the
+  /// destructor closes an open session. Idempotent.
+  void close();
+
   /// Every datagram this session's participant has sent so far, counted by its UDPv4 transport
   /// (StatisticsStrippingTransport.hpp, WireCounter: IPv4 bytes, discovery and data). Empty if the
   /// profile has no UDPv4 user transport (shm.xml, builtin transports): nothing is counted then.
