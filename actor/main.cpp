@@ -212,6 +212,7 @@ int run(const app::RunOptions& options) {
   output.finalEstimate = actor.decoder().projectedMean();
   output.actorTraversed = actor.traversed();
   output.source = {&loaded, options.scenarioFile, options.overrides};
+  output.sensorProgram = informedFramework;
   if (session) {  // the run's last datagram is the participant's dispose: count it too
     session->close();
     output.wire = session->wireCounts();

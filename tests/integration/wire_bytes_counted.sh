@@ -32,3 +32,10 @@ within "$counted_datagrams" "$captured_datagrams" || fail "counted $counted_data
 # In-process there is no wire: no wire_* key at all (not zeros that look measured).
 "$BIN/mapcomm-simulate" "$SCENARIO" --framework as --seed 4 --out "$WORK/inprocess" > /dev/null || fail "mapcomm-simulate"
 ! grep -q wire_ "$WORK/inprocess/summary.json" || fail "the in-process summary.json has wire_* keys"
+# report.html, redrawn by mapcomm-run's merge: both programs' counts and the merged encoder timings.
+grep -q "<tr><th>Sensor</th><td>$(json "$S" wire_datagrams_sent)</td><td>$(json "$S" wire_bytes_sent)</td>" "$WORK/counted/report.html" ||
+  fail "report.html does not show the Sensor's wire counts"
+grep -q "<tr><th>both</th><td>$counted_datagrams</td><td>$counted_bytes</td>" "$WORK/counted/report.html" || fail "report.html: no total of both"
+grep -q "encoder ms p50 / p99" "$WORK/counted/report.html" || fail "report.html shows no encoder timings after the merge"
+! grep -q "until mapcomm-run merges" "$WORK/counted/report.html" || fail "report.html still says the timings are missing"
+echo "same bytes counted as captured; report.html shows them"

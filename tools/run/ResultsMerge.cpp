@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/Results.hpp"
+#include "mapcomm/view/RunReport.hpp"
 
 namespace mapcomm::tools {
 namespace {
@@ -21,7 +23,7 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 
 }  // namespace
 
-bool mergeSensorTimings(const std::string& folder) {
+bool mergeSensorResults(const std::string& folder) {
   namespace fs = std::filesystem;
   const fs::path dir(folder);
   std::ifstream sensorIn(dir / "sensor_steps.csv"), actorIn(dir / "steps.csv"), summaryIn(dir / "summary.json");
@@ -55,7 +57,25 @@ bool mergeSensorTimings(const std::string& folder) {
   const Percentiles p = percentiles(applied);
   summary["encoder_ms"] = {{"p50", p.p50}, {"p99", p.p99}};
   io::writeFileAtomically((dir / "steps.csv").string(), merged.str());
-  io::writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  const std::string summaryText = summary.dump(2) + "\n";
+  io::writeFileAtomically((dir / "summary.json").string(), summaryText);
+
+  std::ifstream reportIn(dir / "report.html"), sensorSummaryIn(dir / "sensor_summary.json");
+  if (reportIn) {
+    std::ostringstream page, sensorSummary;
+    page << reportIn.rdbuf();
+    view::ReportWire wire;
+    wire.bitsTotal = summary.value("bits_total", 0LL);
+    wire.actor = io::wireCountsOfSummary(summaryText);
+    if (sensorSummaryIn) {
+      sensorSummary << sensorSummaryIn.rdbuf();
+      wire.sensor = io::wireCountsOfSummary(sensorSummary.str());
+    }
+    wire.sensorProgram = true;
+    wire.encoderMs = p;
+    std::string html = page.str();
+    if (view::replaceWireSection(html, wire)) io::writeFileAtomically((dir / "report.html").string(), html);
+  }
   return true;
 }
 

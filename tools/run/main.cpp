@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
       }
       std::this_thread::sleep_for(milliseconds(20));
     }
-    mapcomm::tools::mergeSensorTimings(outDir);
+    mapcomm::tools::mergeSensorResults(outDir);
     std::vector<mapcomm::tools::ChildOutcome> outcomes;
     for (const Child& c : children) {
       outcomes.push_back({c.name, c.status, c.signal, c.stopped});

@@ -64,7 +64,70 @@ std::string templateHistogramSvg(const std::vector<int>& counts, const std::vect
   return svg.str();
 }
 
+constexpr const char* kWireBegin = "<!-- wire -->";
+constexpr const char* kWireEnd = "<!-- /wire -->";
+
 }  // namespace
+
+std::string wireSectionHtml(const ReportWire& wire) {
+  std::ostringstream html;
+  html << kWireBegin << "<section><h2>Wire</h2><p>The paper counts bits B = " << wire.bitsTotal << " ("
+       << (wire.bitsTotal + 7) / 8 << " bytes) in the abstractions the Actor applied. Each program also counts the "
+       << "datagrams it sends, as IPv4 bytes (RTPS message + 8 bytes UDP + 20 bytes IP): discovery and pairing "
+       << "(participant announcements, builtin endpoints, the Hello topic) and data (the Plan and Abstraction "
+       << "topics).</p>\n";
+  if (!wire.actor && !wire.sensor) {
+    html << "<p>No wire: " << (wire.sensorProgram ? "this profile has no UDP transport." : "the run had no DDS link.") << "</p>\n";
+  } else {
+    html << "<table><tr><th>program</th><th>datagrams</th><th>IPv4 bytes</th><th>discovery bytes</th><th>data bytes</th></tr>\n";
+    const auto row = [&html](const std::string& name, const std::optional<WireCounts>& counts, const std::string& otherwise) {
+      html << "<tr><th>" << escapeMarkup(name) << "</th>";
+      if (counts) {
+        html << "<td>" << counts->total().datagrams << "</td><td>" << counts->total().bytes << "</td><td>"
+             << counts->discovery.bytes << "</td><td>" << counts->data.bytes << "</td>";
+      } else {
+        html << "<td colspan='4'>" << escapeMarkup(otherwise) << "</td>";
+      }
+      html << "</tr>\n";
+    };
+    row("Actor", wire.actor, "no wire");
+    if (wire.sensorProgram) row("Sensor", wire.sensor, "in sensor_summary.json (mapcomm-run merges it)");
+    if (wire.actor && wire.sensor) {
+      WireCounts both;
+      both.discovery = {wire.actor->discovery.datagrams + wire.sensor->discovery.datagrams,
+                        wire.actor->discovery.bytes + wire.sensor->discovery.bytes};
+      both.data = {wire.actor->data.datagrams + wire.sensor->data.datagrams, wire.actor->data.bytes + wire.sensor->data.bytes};
+      row("both", both, "");
+      if (wire.bitsTotal > 0)
+        html << "<tr><th>both, bits on the wire / B</th><td colspan='4'>"
+             << number(8.0 * static_cast<double>(both.total().bytes) / static_cast<double>(wire.bitsTotal), 2) << "</td></tr>\n";
+    }
+    html << "</table>\n";
+  }
+  if (wire.uninformed) {
+    html << "<p>U: no Sensor, no encoder.</p>\n";
+  } else if (wire.encoderMs) {
+    html << "<p>encoder ms p50 / p99: " << number(wire.encoderMs->p50) << " / " << number(wire.encoderMs->p99) << "</p>\n";
+  } else {
+    html << "<p>The encoder runs on the Sensor: its timings are in sensor_steps.csv until mapcomm-run merges them into "
+            "summary.json and this page.</p>\n";
+  }
+  html << "</section>" << kWireEnd << "\n";
+  return html.str();
+}
+
+bool replaceWireSection(std::string& html, const ReportWire& wire) {
+  const std::size_t begin = html.find(kWireBegin);
+  if (begin == std::string::npos) return false;
+  const std::size_t end = html.find(kWireEnd, begin);
+  if (end == std::string::npos) return false;
+  std::string section = wireSectionHtml(wire);
+  // The section ends with a newline after the end marker; so does the page's copy.
+  std::size_t stop = end + std::string(kWireEnd).size();
+  if (stop < html.size() && html[stop] == '\n') ++stop;
+  html.replace(begin, stop - begin, section);
+  return true;
+}
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
   static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -122,8 +185,14 @@ std::string runReportHtml(const io::RunOutput& output, const std::vector<std::ui
   row("sensor timeouts", std::to_string(s.sensorTimeouts));
   row("decoder ms p50 / p99", number(s.decoderMs.p50) + " / " + number(s.decoderMs.p99));
   row("planner ms p50 / p99", number(s.plannerMs.p50) + " / " + number(s.plannerMs.p99));
-  html << "</table><p>The encoder runs on the Sensor: its timings are in summary.json once mapcomm-run has merged "
-          "sensor_steps.csv.</p></section>\n"
+  ReportWire wire;
+  wire.bitsTotal = s.bitsTotal;
+  wire.actor = output.wire;
+  wire.sensorProgram = output.sensorProgram;
+  wire.uninformed = s.framework == Framework::Uninformed;
+  if (!output.sensorProgram) wire.encoderMs = s.encoderMs;  // one process: the encoder ran here
+  html << "</table></section>\n"
+       << wireSectionHtml(wire)
        << "<section><h2>Final map</h2><img alt='final map' src='data:image/png;base64," << base64(finalMapPng) << "'></section>\n"
        << "<section><h2>Bits per step</h2>" << stepChartSvg("bits received per step (n_t)", bits, "#d9534f") << "</section>\n"
        << "<section><h2>Cost per step</h2>" << stepChartSvg("cost of the cell entered per step (x + a)", cost, "#337ab7")

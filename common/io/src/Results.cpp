@@ -93,19 +93,34 @@ std::string runSourceJson(const RunOutput& output) {
 }
 
 namespace {
-// The wire_* keys of a program's summary (README "Results"), if it counted any.
+// The wire_* keys of a program's summary (README "Results"), if it counted any; read back by
+// wireCountsOfSummary.
+constexpr const char* kWireDatagrams = "wire_datagrams_sent";
+constexpr const char* kWireBytes = "wire_bytes_sent";
+
 template <typename Json>
 void addWireCounts(Json& j, const std::optional<WireCounts>& wire) {
   if (!wire) return;
   const WireTally total = wire->total();
-  j["wire_datagrams_sent"] = total.datagrams;
-  j["wire_bytes_sent"] = total.bytes;
-  j["wire_datagrams_sent_discovery"] = wire->discovery.datagrams;
-  j["wire_bytes_sent_discovery"] = wire->discovery.bytes;
-  j["wire_datagrams_sent_data"] = wire->data.datagrams;
-  j["wire_bytes_sent_data"] = wire->data.bytes;
+  const std::string datagrams = kWireDatagrams, bytes = kWireBytes;
+  j[datagrams] = total.datagrams;
+  j[bytes] = total.bytes;
+  j[datagrams + "_discovery"] = wire->discovery.datagrams;
+  j[bytes + "_discovery"] = wire->discovery.bytes;
+  j[datagrams + "_data"] = wire->data.datagrams;
+  j[bytes + "_data"] = wire->data.bytes;
 }
 }  // namespace
+
+std::optional<WireCounts> wireCountsOfSummary(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const std::string datagrams = kWireDatagrams, bytes = kWireBytes;
+  if (!j.contains(datagrams + "_discovery")) return std::nullopt;
+  WireCounts wire;
+  wire.discovery = {j.at(datagrams + "_discovery").get<std::uint64_t>(), j.at(bytes + "_discovery").get<std::uint64_t>()};
+  wire.data = {j.at(datagrams + "_data").get<std::uint64_t>(), j.at(bytes + "_data").get<std::uint64_t>()};
+  return wire;
+}
 
 std::string summaryJson(const RunOutput& output) {
   const RunSummary& s = output.summary;

@@ -35,6 +35,9 @@ struct RunOutput {
   // What the Actor program put on the wire (DdsSession::wireCounts); empty in-process (no wire)
   // and with a profile without UDP, and then summary.json has no wire_* key.
   std::optional<WireCounts> wire;
+  // The Sensor ran as a program of its own (mapcomm-sensor): its encoder timings reach
+  // summary.json and report.html only when mapcomm-run merges its files.
+  bool sensorProgram = false;
   RunSource source;
 };
 
@@ -74,6 +77,10 @@ struct SensorOutput {
 
 /// The Sensor's side: sensor_steps.csv and sensor_summary.json (last) in `folder`.
 void writeSensorOutput(const std::string& folder, const SensorOutput& output);
+
+/// The wire_* counts of a summary.json or sensor_summary.json text, if it has them; throws
+/// nlohmann::json's exceptions on a text that is not JSON or has wire_* keys of the wrong type.
+std::optional<WireCounts> wireCountsOfSummary(const std::string& text);
 
 /// summary.json only (for a partial run that must still leave a summary).
 std::string summaryJson(const RunOutput& output);
