@@ -201,6 +201,26 @@ TEST_F(DdsSessionTest, ActorAndSensorExchangeHelloPlansAndAbstractions) {
   // A stop request ends a wait early.
   status = actor.receiveAbstraction(none, Wait::atMost(10s, [] { return true; }));
   EXPECT_EQ(status.code, ReceiveCode::Stopped);
+
+  // The transport counted the data datagrams: over BEST_EFFORT to one reader on one locator, one
+  // datagram per sample, each at least its CDR bytes + 24 (DATA submessage) + 20 (RTPS header)
+  // + 28 (IPv4 and UDP); the hellos and announcements are discovery.
+  std::uint64_t cdr = 0;
+  for (std::size_t n : payloadSizes) cdr += 16 + n;
+  const std::optional<mapcomm::WireCounts> actorWire = actor.wireCounts(), sensorWire = sensor.wireCounts();
+  ASSERT_TRUE(actorWire && sensorWire);
+  EXPECT_EQ(actorWire->data.datagrams, 5u);
+  EXPECT_EQ(sensorWire->data.datagrams, 5u);
+  EXPECT_GE(sensorWire->data.bytes, cdr + 5 * (24 + 20 + 28));
+  EXPECT_GE(actorWire->discovery.datagrams, 2u) << "an announcement and a hello at least";
+  EXPECT_GE(actorWire->discovery.bytes, actorWire->discovery.datagrams * (20 + 28));
+  // Closing sends the participant's dispose, counted as discovery; nothing is counted after.
+  sensor.close();
+  const mapcomm::WireCounts closed = *sensor.wireCounts();
+  EXPECT_GT(closed.discovery.datagrams, sensorWire->discovery.datagrams);
+  EXPECT_EQ(closed.data.datagrams, sensorWire->data.datagrams);
+  sensor.close();  // idempotent
+  EXPECT_EQ(sensor.wireCounts()->total().bytes, closed.total().bytes);
 }
 
 TEST_F(DdsSessionTest, SamplesOfAnotherSessionOrParticipantAreDroppedAndCounted) {
@@ -461,6 +481,9 @@ TEST_F(DdsSessionTest, ShmProfileExchanges) {
   const ReceiveStatus status = actor.receiveAbstraction(got, within(kReceiveTimeout));
   ASSERT_TRUE(status.ok()) << status.error;
   EXPECT_EQ(got.payload, sent.payload);
+  // No UDP transport: no wire, nothing counted (not zeros).
+  EXPECT_FALSE(actor.wireCounts().has_value());
+  EXPECT_FALSE(sensor.wireCounts().has_value());
 }
 
 // A topic's QoS comes from the profile named after it: here the abstraction reader asks for

@@ -234,5 +234,43 @@ TEST(RtpsStatisticsFilter, RecognisesParticipantAnnouncements) {
   EXPECT_FALSE(isParticipantAnnouncement(first.data(), first.size() - 1));
 }
 
-}  // namespace
+TEST(RtpsStatisticsFilter, FindsTheSendingEndpointOfEachSubmessageKind) {
+  const EntityId own{0x00, 0x00, 0x01, 0x03}, other{0x00, 0x00, 0x02, 0x03};
+  const Bytes ownId(own.begin(), own.end()), otherId(other.begin(), other.end());
+  const Bytes sn(8, 0x00);
+  // DATA / DATA_FRAG: extraFlags, octetsToInlineQos, readerId, writerId, ...: the writer sends.
+  const Bytes data = concat({header(), submessage(0x15, true, concat({{0, 0, 0x10, 0}, otherId, ownId, sn}))});
+  EXPECT_TRUE(sentByEndpoint(data.data(), data.size(), {own}));
+  EXPECT_FALSE(sentByEndpoint(data.data(), data.size(), {other})) << "the reader named in a DATA does not send it";
+  const Bytes fragment = concat({header(), submessage(0x16, true, concat({{0, 0, 0x10, 0}, otherId, ownId, sn}))});
+  EXPECT_TRUE(sentByEndpoint(fragment.data(), fragment.size(), {own}));
+  // HEARTBEAT, GAP, HEARTBEAT_FRAG: readerId, writerId: the writer sends.
+  for (std::uint8_t id : {0x07, 0x08, 0x13}) {
+    const Bytes m = concat({header(), submessage(id, false, concat({otherId, ownId, sn}))});
+    EXPECT_TRUE(sentByEndpoint(m.data(), m.size(), {own})) << int(id);
+    EXPECT_FALSE(sentByEndpoint(m.data(), m.size(), {other})) << int(id);
+  }
+  // ACKNACK, NACK_FRAG: readerId, writerId: the reader sends.
+  for (std::uint8_t id : {0x06, 0x12}) {
+    const Bytes m = concat({header(), submessage(id, true, concat({ownId, otherId, sn}))});
+    EXPECT_TRUE(sentByEndpoint(m.data(), m.size(), {own})) << int(id);
+    EXPECT_FALSE(sentByEndpoint(m.data(), m.size(), {other})) << int(id);
+  }
+  // Behind an INFO_TS, with several ids to look for; none in an empty list.
+  const Bytes later = concat({header(), submessage(0x09, true, Bytes(8, 0)), submessage(0x15, true, concat({{0, 0, 0x10, 0}, otherId, ownId, sn}))});
+  EXPECT_TRUE(sentByEndpoint(later.data(), later.size(), {other, own}));
+  EXPECT_FALSE(sentByEndpoint(later.data(), later.size(), {}));
+  // Too short to hold the id, or not a well-formed message: no match.
+  const Bytes cut = concat({header(), submessage(0x15, true, concat({{0, 0, 0x10, 0}, otherId, {0x00, 0x00}}))});
+  EXPECT_FALSE(sentByEndpoint(cut.data(), cut.size(), {own}));
+  EXPECT_FALSE(sentByEndpoint(data.data(), data.size() - 1, {own}));
+  // The captured announcements name the builtin SPDP writer only.
+  for (const Captured& m : capturedMessages()) {
+    if (m.what.find("DATA(p") != std::string::npos) {
+      EXPECT_TRUE(sentByEndpoint(m.bytes.data(), m.bytes.size(), {EntityId{0x00, 0x01, 0x00, 0xc2}})) << m.what;
+      EXPECT_FALSE(sentByEndpoint(m.bytes.data(), m.bytes.size(), {own})) << m.what;
+    }
+  }
+}
 
+}  // namespace

@@ -151,6 +151,60 @@ TEST(RunReportTest, TheReportEmbedsTheMapAndShowsEveryTemplateUsed) {
   EXPECT_NE(html.find(loaded.codebook().at(1).name), std::string::npos);
   EXPECT_NE(html.find("step 1: 28"), std::string::npos) << "the bits chart has one bar per step";
   EXPECT_EQ(html.find("src='http"), std::string::npos) << "self-contained: nothing fetched";
+  EXPECT_NE(html.find("No wire: the run had no DDS link."), std::string::npos) << "in-process: no wire counts";
+}
+
+TEST(RunReportTest, SummaryJsonHasWireKeysOnlyWhenCounted) {
+  io::RunOutput output;
+  output.scenarioName = "tiny";
+  output.summary = summarise({}, Framework::AbstractionSelection, 7, true, 1.5);
+  const std::string none = io::summaryJson(output);
+  EXPECT_EQ(none.find("wire_"), std::string::npos) << "no wire: no key (not zeros)";
+  EXPECT_FALSE(io::wireCountsOfSummary(none).has_value());
+  output.wire = WireCounts{{3, 400}, {2, 150}};
+  const std::string counted = io::summaryJson(output);
+  for (const char* key : {"\"wire_datagrams_sent\": 5", "\"wire_bytes_sent\": 550", "\"wire_datagrams_sent_discovery\": 3",
+                          "\"wire_bytes_sent_discovery\": 400", "\"wire_datagrams_sent_data\": 2", "\"wire_bytes_sent_data\": 150"})
+    EXPECT_NE(counted.find(key), std::string::npos) << key;
+  const std::optional<WireCounts> back = io::wireCountsOfSummary(counted);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->discovery.bytes, 400u);
+  EXPECT_EQ(back->data.datagrams, 2u);
+}
+
+TEST(RunReportTest, TheWireSectionIsRedrawnWithBothProgramsAndTheMergedTimings) {
+  io::RunOutput output;
+  output.scenarioName = "tiny";
+  output.summary = summarise({}, Framework::AbstractionSelection, 7, true, 1.5);
+  output.summary.bitsTotal = 80;
+  output.sensorProgram = true;
+  output.wire = WireCounts{{3, 400}, {2, 150}};
+  std::string html = runReportHtml(output, {});
+  EXPECT_NE(html.find("<tr><th>Actor</th><td>5</td><td>550</td><td>400</td><td>150</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("in sensor_summary.json (mapcomm-run merges it)"), std::string::npos);
+  EXPECT_NE(html.find("until mapcomm-run merges them"), std::string::npos) << "no encoder timing before the merge";
+  const std::string before = html;
+  ReportWire wire;
+  wire.bitsTotal = 80;
+  wire.actor = output.wire;
+  wire.sensor = WireCounts{{4, 500}, {2, 170}};
+  wire.sensorProgram = true;
+  wire.encoderMs = Percentiles{1.25, 2.5};
+  ASSERT_TRUE(replaceWireSection(html, wire));
+  EXPECT_NE(html.find("<tr><th>Sensor</th><td>6</td><td>670</td><td>500</td><td>170</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><th>both</th><td>11</td><td>1220</td><td>900</td><td>320</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<td colspan='4'>122.00</td>"), std::string::npos) << "8 x 1220 bytes / 80 bits";
+  EXPECT_NE(html.find("encoder ms p50 / p99: 1.250 / 2.500"), std::string::npos);
+  EXPECT_EQ(html.find("until mapcomm-run merges"), std::string::npos);
+  // Only the section changed, and redrawing it again gives the same page.
+  EXPECT_EQ(html.substr(0, html.find("<!-- wire -->")), before.substr(0, before.find("<!-- wire -->")));
+  EXPECT_EQ(html.substr(html.find("<!-- /wire -->")), before.substr(before.find("<!-- /wire -->")));
+  const std::string once = html;
+  ASSERT_TRUE(replaceWireSection(html, wire));
+  EXPECT_EQ(html, once);
+  std::string noSection = "<html></html>";
+  EXPECT_FALSE(replaceWireSection(noSection, wire));
+  EXPECT_EQ(noSection, "<html></html>");
 }
 
 }  // namespace
