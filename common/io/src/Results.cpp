@@ -120,6 +120,36 @@ std::string runSourceJson(const RunOutput& output) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+// The wire_* keys of a program's summary (README "Results"), if it counted any; read back by
+// wireCountsOfSummary.
+constexpr const char* kWireDatagrams = "wire_datagrams_sent";
+constexpr const char* kWireBytes = "wire_bytes_sent";
+
+template <typename Json>
+void addWireCounts(Json& j, const std::optional<WireCounts>& wire) {
+  if (!wire) return;
+  const WireTally total = wire->total();
+  const std::string datagrams = kWireDatagrams, bytes = kWireBytes;
+  j[datagrams] = total.datagrams;
+  j[bytes] = total.bytes;
+  j[datagrams + "_discovery"] = wire->discovery.datagrams;
+  j[bytes + "_discovery"] = wire->discovery.bytes;
+  j[datagrams + "_data"] = wire->data.datagrams;
+  j[bytes + "_data"] = wire->data.bytes;
+}
+}  // namespace
+
+std::optional<WireCounts> wireCountsOfSummary(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const std::string datagrams = kWireDatagrams, bytes = kWireBytes;
+  if (!j.contains(datagrams + "_discovery")) return std::nullopt;
+  WireCounts wire;
+  wire.discovery = {j.at(datagrams + "_discovery").get<std::uint64_t>(), j.at(bytes + "_discovery").get<std::uint64_t>()};
+  wire.data = {j.at(datagrams + "_data").get<std::uint64_t>(), j.at(bytes + "_data").get<std::uint64_t>()};
+  return wire;
+}
+
 std::string summaryJson(const RunOutput& output) {
   const RunSummary& s = output.summary;
   nlohmann::json j = {
@@ -150,6 +180,7 @@ std::string summaryJson(const RunOutput& output) {
     j["actor"] = scenario.actors.at(output.actor).id;
     j["sensors"] = perSensorJson(output.steps, scenario);
   }
+  addWireCounts(j, output.wire);
   return j.dump(2) + "\n";
 }
 
@@ -193,7 +224,7 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
   }
   const std::filesystem::path dir(folder);
   writeFileAtomically((dir / "sensor_steps.csv").string(), csv.str());
-  const nlohmann::ordered_json j = {
+  nlohmann::ordered_json j = {
       {"framework", output.framework},
       {"seed", output.seed},
       {"messages_sent", output.steps.size()},
@@ -204,6 +235,7 @@ void writeSensorOutput(const std::string& folder, const SensorOutput& output) {
       {"lost_actor", output.lostActor},
       {"encoder_ms", percentilesJson(percentiles(encoder))},
   };
+  addWireCounts(j, output.wire);
   writeFileAtomically((dir / "sensor_summary.json").string(), j.dump(2) + "\n");
 }
 

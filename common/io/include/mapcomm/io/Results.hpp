@@ -8,6 +8,7 @@
 #include "mapcomm/core/StepRecord.hpp"
 #include "mapcomm/core/GridMap.hpp"
 #include "mapcomm/core/RunSummary.hpp"
+#include "mapcomm/core/WireCounts.hpp"
 #include "mapcomm/io/Files.hpp"
 #include "mapcomm/io/ScenarioLoader.hpp"
 
@@ -31,6 +32,12 @@ struct RunOutput {
   std::vector<Cell> sensorPositions;  // positions of the abstractions the Actor applied
   std::optional<std::uint32_t> sensorSeed;  // the paired Sensor's seed (DDS runs)
   std::size_t actor = 0;                    // the Actor's index in the scenario's team
+  // What the Actor program put on the wire (DdsSession::wireCounts); empty in-process (no wire)
+  // and with a profile without UDP, and then summary.json has no wire_* key.
+  std::optional<WireCounts> wire;
+  // The Sensor ran as a program of its own (mapcomm-sensor): its encoder timings reach
+  // summary.json and report.html only when mapcomm-run merges its files.
+  bool sensorProgram = false;
   RunSource source;
 };
 
@@ -76,10 +83,15 @@ struct SensorOutput {
   int abstractionResends = 0;  // abstractions sent again (answering a resent plan, or the backstop)
   int foreignSamples = 0;
   bool lostActor = false;
+  std::optional<WireCounts> wire;  // as RunOutput::wire, of the Sensor program
 };
 
 /// The Sensor's side: sensor_steps.csv and sensor_summary.json (last) in `folder`.
 void writeSensorOutput(const std::string& folder, const SensorOutput& output);
+
+/// The wire_* counts of a summary.json or sensor_summary.json text, if it has them; throws
+/// nlohmann::json's exceptions on a text that is not JSON or has wire_* keys of the wrong type.
+std::optional<WireCounts> wireCountsOfSummary(const std::string& text);
 
 /// summary.json only (for a partial run that must still leave a summary).
 std::string summaryJson(const RunOutput& output);
