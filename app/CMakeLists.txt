@@ -1,7 +1,6 @@
-# What the programs and tools share: the command line, logging, stop signals, the progress line,
-# the allocator setting and the choice of the Actor's decoder.
+# What the programs and tools share: the command line, logging, stop signals, the progress line
+# and the choice of the Actor's decoder.
 add_library(mapcomm_app
-  src/Allocator.cpp
   src/CommandLine.cpp
   src/DecoderChoice.cpp
   src/Log.cpp

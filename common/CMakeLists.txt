@@ -30,8 +30,9 @@ target_link_libraries(mapcomm_core PUBLIC Eigen3::Eigen)
 set_target_properties(mapcomm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Adapters to files: YAML scenarios, map images, the journal, the text result files (OpenCV for
-# the map images, yaml-cpp, nlohmann-json).
+# the map images, yaml-cpp, nlohmann-json); the process's memory (its limit, the allocator setting).
 add_library(mapcomm_io
+  io/src/Allocator.cpp
   io/src/Files.cpp
   io/src/Journal.cpp
   io/src/MapImage.cpp

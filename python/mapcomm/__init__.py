@@ -21,6 +21,11 @@ Threads: simulate, Mission.step and load_scenario release the GIL while the core
 concurrent.futures.ThreadPoolExecutor runs seeds in parallel. A Mission is stepped by one thread
 at a time (another thread's call while it steps raises RuntimeError).
 
+Memory: importing the module makes the programs' allocator setting for this process
+(io::keepFreedMemory: glibc serves blocks below 64 MB from the heap and keeps up to 256 MB of
+freed heap), as mapcomm-simulate does at its start; without it the step loop's buffers are mapped
+and unmapped every step and a Mars AS run takes about twice as long.
+
 Copies: Result.estimate and Mission.estimate() own the vector the core returns (no copy of the
 map is made in Python); Scenario.map is a read-only view of the loaded map. The step columns are
 built from the core's step records (one array per column, a copy of those small records).

@@ -10,6 +10,7 @@
 
 #include "Binding.hpp"
 #include "mapcomm/core/MapEstimator.hpp"
+#include "mapcomm/io/Allocator.hpp"
 #include "mapcomm/io/Files.hpp"
 
 namespace mapcomm::python {
@@ -102,6 +103,9 @@ DecoderFactory decoderFactoryOf(const Scenario& scenario) {
 PYBIND11_MODULE(_core, m) {
   using namespace mapcomm::python;
   m.doc() = "mapcomm's core (estimation, encoding, planning, the in-process run) bound for Python";
+  // The programs' allocator setting (each main() makes it): without it the step loop's large
+  // buffers are mapped and unmapped every step and a Mars AS run takes about twice as long.
+  mapcomm::io::keepFreedMemory();
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -1,8 +1,8 @@
-#include "mapcomm/app/Allocator.hpp"
+#include "mapcomm/io/Allocator.hpp"
 
 #include <malloc.h>
 
-namespace mapcomm::app {
+namespace mapcomm::io {
 
 void keepFreedMemory() {
   // glibc: serve blocks below 64 MB from the heap, and return heap memory to the system only
@@ -11,4 +11,4 @@ void keepFreedMemory() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
-}  // namespace mapcomm::app
+}  // namespace mapcomm::io
