@@ -6,8 +6,8 @@
 #
 # Two stages:
 #   build   - the packages of scripts/install-deps less the host-only tools (tshark,
-#             docker-compose, the plotting packages), the source, a Release build of the
-#             programs;
+#             docker-compose, the plotting packages, the Python module's), the source, a Release
+#             build of the programs;
 #   runtime - debian:bookworm plus only the shared libraries the programs link (found with ldd
 #             in the build stage), the programs, the DDS profiles and the scenarios.
 # Layout in both stages (the build bakes /opt/mapcomm/config/dds/loopback.xml in as the default

@@ -62,6 +62,16 @@ void checkMeasurement(double value, double variance) {
     throw py::value_error("the measurement variance must be a positive finite number, got " + formatNumber(variance));
 }
 
+/// A map's (rows, cols), both positive; TypeError or ValueError otherwise.
+GridShape gridOf(py::handle shape) {
+  if (!PySequence_Check(shape.ptr()) || py::isinstance<py::str>(shape) || py::len(shape) != 2)
+    throw py::type_error("shape must be (rows, cols)");
+  const py::sequence pair = py::reinterpret_borrow<py::sequence>(shape);
+  const GridShape grid{pair[0].cast<int>(), pair[1].cast<int>()};
+  if (grid.rows < 1 || grid.cols < 1) throw py::value_error("shape must be (rows, cols), both positive");
+  return grid;
+}
+
 py::list rowsList(const GridShape& grid, const std::vector<AbstractionRow>& rows) {
   py::list out;
   for (const AbstractionRow& row : rows) out.append(cellArray(grid, row.cells));
@@ -96,9 +106,7 @@ void bindPieces(py::module_& m) {
            "Template theta as a window-shaped int64 array: each window cell's compressed cell (0..k-1), -1 where nothing is sent.")
       .def("rows", [](const Codebook& c, int theta, py::handle centre, py::handle shape) {
         checkTheta(c, theta);
-        const py::tuple s = shape.cast<py::tuple>();
-        const GridShape grid{s[0].cast<int>(), s[1].cast<int>()};
-        if (grid.rows < 1 || grid.cols < 1) throw py::value_error("shape must be (rows, cols), both positive");
+        const GridShape grid = gridOf(shape);
         return rowsList(grid, abstractionRows(grid, c, theta, cellOf(grid, centre, "centre")));
       }, py::arg("theta"), py::arg("centre"), py::arg("shape"),
            "A^theta(centre) on a map of `shape` (rows, cols): one (n, 2) array of [row, col] per compressed cell sent, "
@@ -231,9 +239,7 @@ void bindPieces(py::module_& m) {
                                  const std::string& framework, int valueBits, int indexBits) {
     const Framework f = frameworkOf(framework);
     const BitParams bits = bitParamsOf(valueBits, indexBits);
-    const py::tuple s = shape.cast<py::tuple>();
-    const GridShape grid{s[0].cast<int>(), s[1].cast<int>()};
-    if (grid.rows < 1 || grid.cols < 1) throw py::value_error("shape must be (rows, cols), both positive");
+    const GridShape grid = gridOf(shape);
     const std::string text = payload;
     AbstractionPacket packet;
     packet.payload.assign(text.begin(), text.end());

@@ -125,6 +125,12 @@ def test_bad_payloads_and_bit_layouts():
         mapcomm.encode_payload(0, [1], "as", 12, 4, interval=2)
     with pytest.raises(IndexError, match="template 99 is not in the codebook"):
         codebook.labels(99)
+    with pytest.raises(TypeError, match=r"shape must be \(rows, cols\)"):
+        codebook.rows(1, (0, 0), "ab")
+    with pytest.raises(ValueError, match="both positive"):
+        codebook.rows(1, (0, 0), [0, 5])
+    with pytest.raises(IndexError, match=r"centre \[9, 0\] is off the 9 x 9 map"):
+        codebook.rows(1, (9, 0), [9, 9])
     with pytest.raises(ValueError, match="bits must be in 1..16"):
         mapcomm.Quantizer(0)
     with pytest.raises(ValueError, match="exceeds"):
