@@ -44,8 +44,8 @@ def test_a_bad_override_names_the_key_as_the_cli_does(tmp_path, overrides, excep
     assert message in str(e.value)
     with pytest.raises(exception):
         mapcomm.Mission(EARTH, overrides=overrides)
-    cli = [] if isinstance(overrides, list) else [f"{k}={mapcomm._yaml_value(v, k)}" for k, v in overrides.items()]
-    assert str(e.value) in cli_error(tmp_path, EARTH, *[a for o in (cli or overrides) for a in ("--set", o)])
+    sets = overrides if isinstance(overrides, list) else [f"{k}={mapcomm._yaml_value(v, k)}" for k, v in overrides.items()]
+    assert str(e.value) in cli_error(tmp_path, EARTH, *[a for o in sets for a in ("--set", o)])
 
 
 def test_an_override_value_python_cannot_write_as_yaml():
