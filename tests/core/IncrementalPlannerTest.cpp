@@ -37,9 +37,15 @@ void expectValidPath(const GridShape& grid, const std::vector<double>& estimate,
 template <class Readings>
 void runMission(std::mt19937_64& rng, const GridShape& grid, const PlannerParams& params, double prior,
                 std::vector<double> estimate, Readings readings, int steps = 40) {
+  // The Actor's planner, and the same code counting its work: with a > 0 the path must not come
+  // from the unguided search (the fallback that would hide a broken tie-reproducing pass).
   IncrementalPlanner planner(grid, params, prior);
+  CountingIncrementalPlanner counting(grid, params, prior);
   for (int j = 0; j < grid.cellCount(); ++j)
-    if (estimate[static_cast<std::size_t>(j)] != prior) planner.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+    if (estimate[static_cast<std::size_t>(j)] != prior) {
+      planner.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+      counting.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+    }
   PathPlanner reference(grid, params);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> anyCell(0, grid.cellCount() - 1);
@@ -49,11 +55,20 @@ void runMission(std::mt19937_64& rng, const GridShape& grid, const PlannerParams
     SCOPED_TRACE("step " + std::to_string(step));
     changed.clear();
     readings(rng, grid.cellAt(start), estimate, changed);
-    for (int j : changed) planner.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+    for (int j : changed) {
+      planner.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+      counting.setEstimate(j, estimate[static_cast<std::size_t>(j)]);
+    }
     const double event = unit(rng);
     if (event < 0.1) goal = anyCell(rng);
     else if (event < 0.2) start = anyCell(rng);
     const PlanResult got = planner.plan(grid.cellAt(start), grid.cellAt(goal));
+    const PlanResult counted = counting.plan(grid.cellAt(start), grid.cellAt(goal));
+    ASSERT_EQ(counted.path, got.path);
+    ASSERT_EQ(counted.cost, got.cost);
+    if (params.a > 0.0 && params.ties == PlannerTies::Dijkstra) {
+      ASSERT_FALSE(counting.lastCounts().unguided);
+    }
     const PlanResult expected = reference.plan(estimate, grid.cellAt(start), grid.cellAt(goal));
     ASSERT_EQ(expected.status, PlanStatus::Found);
     expectValidPath(grid, estimate, params, got, start, goal);
@@ -244,13 +259,13 @@ TEST(IncrementalPlannerTest, CostToGoTiesSkipTheForwardSearch) {
   // between start and goal forwards; cost-to-go descends g along one path.
   const GridShape grid{60, 80};
   const Cell start{5, 3}, goal{50, 70};
-  IncrementalPlanner dijkstra(grid, PlannerParams{0.5, 0.025, PlannerTies::Dijkstra}, 0.2);
-  IncrementalPlanner descent(grid, PlannerParams{0.5, 0.025, PlannerTies::CostToGo}, 0.2);
+  CountingIncrementalPlanner dijkstra(grid, PlannerParams{0.5, 0.025, PlannerTies::Dijkstra}, 0.2);
+  CountingIncrementalPlanner descent(grid, PlannerParams{0.5, 0.025, PlannerTies::CostToGo}, 0.2);
   const PlanResult a = dijkstra.plan(start, goal), b = descent.plan(start, goal);
   EXPECT_EQ(b.path.size(), a.path.size());
   EXPECT_NEAR(b.cost, a.cost, 1e-12);
-  EXPECT_GT(dijkstra.lastForwardExpansions(), (goal.row - start.row) * (goal.col - start.col) / 2);
-  EXPECT_EQ(descent.lastForwardExpansions(), 0);
+  EXPECT_GT(dijkstra.lastCounts().forward, (goal.row - start.row) * (goal.col - start.col) / 2);
+  EXPECT_EQ(descent.lastCounts().forward, 0);
 }
 
 TEST(IncrementalPlannerTest, SameInputsSamePaths) {

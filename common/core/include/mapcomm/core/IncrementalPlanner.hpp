@@ -12,17 +12,36 @@
 // compares both with a fresh PathPlanner): equal-cost paths are common (every cell of an
 // unobserved region costs the same), and which of them PathPlanner returns depends on its
 // floating-point sums d(u) + c(v) accumulated from the start and on its queue order (d, cell).
-// So after the backward repair a forward search from the start, guided by g (A* with the exact
-// cost-to-go as its bound), forms those very sums on every cell within a margin of an optimal
-// path, and the path is read back from the goal with PathPlanner's rule: v's predecessor is, of
-// its neighbours u with d(u) + c(v) == d(v), the one with the least (d(u), u), the first
-// PathPlanner's queue would have taken. The cost reported is PathPlanner's d(goal). Should the
-// guided search ever fail to read a path back, an unguided one (PathPlanner's Dijkstra) does.
+// So after the backward repair a forward pass forms those very sums on the cells of the
+// near-optimal paths, and the path is read back from the goal with PathPlanner's rule: v's
+// predecessor is, of its neighbours u with d(u) + c(v) == d(v), the one with the least (d(u), u),
+// the first PathPlanner's queue would have taken. The cost reported is PathPlanner's d(goal).
+//   The forward pass needs no priority queue. An edge u -> v is tight if c(v) + g(v) <= g(u) + tau
+// (tau a relative 1e-10 of g(start), far above the rounding of the sums and far below a): every
+// edge of a near-optimal path is tight, and along a tight edge g falls by at least a - tau > a/2,
+// so the tight edges reachable from the start form a DAG (the region) whose topological order is
+// that of falling g. The pass takes the region's cells in buckets of g, a/2 wide, highest g
+// first: a cell's sums are all formed when its bucket comes, and each region cell is touched
+// once, where a Dijkstra over the region would pay a heap operation per cell. Should the
+// read-back ever fail (not expected: the tests never see it), or a be too small for the DAG
+// (a = 0), the unguided search runs: PathPlanner's Dijkstra itself, step for step, with its
+// parents.
 // A goal move discards the backward search and starts a new one from the new goal.
-// With PlannerTies::CostToGo (planner.ties: cost-to-go) the forward search is skipped: the path
+// With PlannerTies::CostToGo (planner.ties: cost-to-go) the forward pass is skipped: the path
 // descends g from the start, one of the equal-cost paths, not necessarily PathPlanner's; its
 // cost equals PathPlanner's up to the rounding of the sums.
+//
+// Layout: the map is held with a border of one cell on every side (c and g +inf), so that the
+// four neighbours of a map cell are u - W, u + W, u - 1, u + 1 (W = cols + 2) without bounds
+// tests. A cell's g, rhs and c share 32 bytes (two cells to a cache line). The backward queue is
+// a 4-ary heap of 16-byte keys with lazy deletion: a cell whose key changes is pushed again, and
+// an entry is dropped when popped if its cell is consistent or its min(g, rhs) has changed; keys
+// above the start's wait unsorted outside the heap (parked) until the search may need them.
+// Work per plan: the repair's expansions (each O(log) in the heap) plus O(region) forwards.
 #include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "mapcomm/core/GridMap.hpp"
@@ -30,10 +49,20 @@
 
 namespace mapcomm {
 
-class IncrementalPlanner {
+/// The work of one plan() (CountingIncrementalPlanner only: the Actor's planner counts nothing).
+struct PlannerCounts {
+  long long backward = 0;  // D* Lite: vertices taken off the queue and expanded
+  long long forward = 0;   // the forward pass: region cells (or the unguided search's expansions)
+  bool unguided = false;   // the path came from the unguided search (a = 0, or a failed read-back)
+};
+
+/// kCounting: whether plan() counts its work (lastCounts()); the Actor uses IncrementalPlanner.
+template <bool kCounting>
+class BasicIncrementalPlanner {
  public:
-  /// Every cell's projected estimate starts at `priorEstimate` (in [0, 1]).
-  IncrementalPlanner(GridShape grid, PlannerParams params, double priorEstimate);
+  /// Every cell's projected estimate starts at `priorEstimate` (in [0, 1]). The map with its
+  /// border must have fewer than 2^31 cells (std::length_error).
+  BasicIncrementalPlanner(GridShape grid, PlannerParams params, double priorEstimate);
 
   /// The projected estimate at `cell` (on the map) is now `estimate` (in [0, 1]). The repair
   /// happens in the next plan().
@@ -43,72 +72,109 @@ class IncrementalPlanner {
   /// a precondition violation (std::out_of_range).
   PlanResult plan(const Cell& start, const Cell& goal);
 
-  /// Bytes held per map cell (g, rhs, vertex cost, queue position, a flag, the forward
-  /// search's distance, parent and stamp); the queues' entries come on top.
-  static constexpr int bytesPerCell() {
-    return 3 * sizeof(double) + sizeof(int) + sizeof(char) + sizeof(double) + sizeof(int) + sizeof(unsigned);
+  /// Bytes held per map cell (the 32-byte vertex: g, rhs, c, a stamp and a flag; the forward
+  /// pass's distance; the unguided search's parent); the border's cells and the queues' entries
+  /// come on top.
+  static constexpr int bytesPerCell() { return 32 + sizeof(double) + sizeof(int); }
+
+  /// The last plan()'s work (CountingIncrementalPlanner only).
+  template <bool C = kCounting, typename = std::enable_if_t<C>>
+  const PlannerCounts& lastCounts() const {
+    return counts_;
   }
-  /// Vertices expanded by the last plan() (for benchmarks).
-  long long lastExpansions() const { return lastExpansions_; }
-  /// Vertices expanded by the last plan()'s forward search (for benchmarks).
-  long long lastForwardExpansions() const { return lastForwardExpansions_; }
 
  private:
-  struct Key {
-    double primary;    // min(g, rhs) + a * (Manhattan(start, u) + km), km in cells
-    double secondary;  // min(g, rhs)
-    int cell;          // ties: lower index first
-    bool operator>(const Key& o) const {
-      if (primary != o.primary) return primary > o.primary;
-      if (secondary != o.secondary) return secondary > o.secondary;
-      return cell > o.cell;
-    }
+  // A cell's state in 32 bytes, two to a cache line: all the backward search reads and writes of
+  // a cell and its neighbours, and the forward pass's mark.
+  struct alignas(32) Vertex {
+    double g;              // cost to go; +inf on the border
+    double rhs;            // one-step lookahead: min over neighbours w of c(w) + g(w); 0 at the goal
+    double cost;           // c(v), the cost of entering v; +inf on the border
+    std::uint32_t stamp;   // the forward pass (or compaction) that last reached v
+    std::uint32_t changed; // c(v) changed since the last plan() (0 or 1)
   };
-  long long distance(int a, int b) const;  // Manhattan distance, cells
-  Key keyOf(int cell) const;
-  bool keyLess(double p1, double s1, double p2, double s2) const { return p1 < p2 || (p1 == p2 && s1 < s2); }
+  static_assert(sizeof(Vertex) == 32, "two vertices to a cache line");
+  // D* Lite's key [min(g, rhs) + a (h + km); min(g, rhs)] in 16 bytes, compared as one 128-bit
+  // word: the primary's bits (a non-negative double orders as its bits), then the larger h + km
+  // first (among equal primaries, the smaller min(g, rhs)), then the lower cell. An entry is
+  // stale once min(g, rhs) of its cell no longer gives its primary with its h + km.
+  struct Key {
+    std::uint64_t primary;  // bits of min(g, rhs) + a * (h + km), h = Manhattan(start, cell), km in cells
+    std::uint32_t rank;     // ~(h + km)
+    std::uint32_t cell;
+    unsigned __int128 word() const {
+      return static_cast<unsigned __int128>(primary) << 64 | static_cast<std::uint64_t>(rank) << 32 | cell;
+    }
+    bool operator<(const Key& o) const { return word() < o.word(); }
+  };
+  struct ForwardEntry {  // the unguided search's queue: PathPlanner's (d, cell)
+    double distance;
+    int cell;
+    bool operator<(const ForwardEntry& o) const { return distance < o.distance || (distance == o.distance && cell < o.cell); }
+  };
+
+  int inner(int cell) const;  // map index -> index with the border
+  int outer(int v) const;     // and back
+  long long distanceToStart(int v) const;  // Manhattan, cells
+  bool border(int v) const { return vertex_[static_cast<std::size_t>(v)].cost == kInf; }
+  Key keyOf(int v, double m) const;  // v's key with min(g, rhs) = m
+  void push(int v);  // queue v with its current key
+  void enqueue(const Key& key);  // into the heap, or parked if above parkAbove_
+  void unpark(double upTo);  // the parked entries with a primary up to `upTo` into the heap
   void restart(int goal);
-  void updateVertex(int cell);  // recompute rhs(cell) from its neighbours, then requeue
-  void requeue(int cell);       // in the queue iff inconsistent (g != rhs)
+  void setRhs(int v, double value);  // rhs(v) = value (!= rhs(v)); queue v if that changed its key
+  void updateVertex(int v);  // recompute rhs(v) from its neighbours (setRhs if it changed)
   void computeShortestPath();
-  /// Forward search from start_ to `target` with PathPlanner's sums, guided by g or (guided =
-  /// false) not at all, and PathPlanner's path read back; false if no path could be read back.
-  bool forwardPath(int target, bool guided, PlanResult& result);
+  void compactQueue();  // drops the queue's stale entries
+  std::uint32_t nextStamp();  // a new mark for Vertex::stamp
+  /// PathPlanner's path from the sums over the DAG of tight edges; false if the read-back failed
+  /// (or a is too small for the DAG).
+  bool dagPath(int target, PlanResult& result);
+  /// PathPlanner's Dijkstra with its parents (a = 0, or the DAG's read-back failed).
+  bool unguidedPath(int target, PlanResult& result);
   /// PlannerTies::CostToGo: from start_ down g to `target` (least c(v) + g(v), ties to the
   /// lower cell); false if g does not fall strictly all the way.
   bool descendPath(int target, PlanResult& result);
-  // The queue: a binary min-heap of keys with each cell's position in it, so that a cell's key
-  // is updated in place and a cell that becomes consistent leaves the queue (D* Lite's U).
-  void place(int cell);   // insert, or update the key of, `cell`
-  void remove(int cell);  // if queued
-  void siftUp(std::size_t i);
-  void siftDown(std::size_t i);
-  void swapEntries(std::size_t i, std::size_t j);
-  int neighbours(int cell, int out[4]) const;  // up, down, left, right, in-map; returns count
+
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   GridShape grid_;
   PlannerParams params_;
-  std::vector<double> cost_;  // c(v), cost of entering v
-  std::vector<double> g_, rhs_;
-  std::vector<int> position_;  // index in heap_, or -1 if not queued
-  std::vector<Key> heap_;
-  std::vector<int> changed_;  // cells whose cost changed since the last plan()
-  std::vector<char> changedFlag_;
-  int start_ = -1, goal_ = -1, lastStart_ = -1;
+  int width_;                    // cols + 2
+  std::uint64_t rowMagic_;       // v / width_ by a multiplication (see rowOf)
+  int offsets_[4];               // up, down, left, right: -W, +W, -1, +1
+  std::vector<Vertex> vertex_;   // with the border
+  std::vector<Key> heap_;        // D* Lite's U, a 4-ary min-heap
+  // Entries with a primary above the threshold the search stops at (the start's key) are parked
+  // unsorted: they go into the heap only once the threshold reaches parkedMin_, so that the heap
+  // holds the entries a search may take and stays shallow.
+  std::vector<Key> parked_;
+  double parkedMin_ = kInf;
+  double parkAbove_ = -kInf;
+  std::size_t compactAt_ = 4096;  // the queue's size (heap and parked) that calls compactQueue()
+  std::vector<int> changed_;     // cells (with the border) whose cost changed since the last plan()
+  int start_ = -1, goal_ = -1, lastStart_ = -1;  // with the border
+  int startRow_ = 0, startCol_ = 0;
   long long kmCells_ = 0;  // D* Lite's k_m: the start's moves so far, in cells
-  long long lastExpansions_ = 0;
-  long long lastForwardExpansions_ = 0;
-  // The forward search: d(v) from the start, valid where forwardSeen_ == forwardStamp_.
-  struct ForwardEntry {
-    double priority;  // d(v) + bound(v)
-    double distance;  // d(v) when queued
-    int cell;
-  };
-  std::vector<double> forward_;
-  std::vector<int> parent_;  // the unguided search's predecessors (PathPlanner's), valid where seen
-  std::vector<unsigned> forwardSeen_;
-  unsigned forwardStamp_ = 0;
+  PlannerCounts counts_;
+  std::vector<double> distance_;      // the forward pass's d(v), valid where stamped by it
+  std::vector<int> parent_;           // the unguided search's predecessors (PathPlanner's)
+  std::uint32_t currentStamp_ = 0;
+  // The forward pass's buckets of g (a ring) and the cells waiting for a bucket beyond the ring.
+  static constexpr std::size_t kRing = 64;
+  std::vector<int> ring_[kRing];
+  std::vector<std::pair<long long, int>> far_;  // (bucket, cell), a min-heap
   std::vector<ForwardEntry> forwardHeap_;
+
+  int rowOf(int v) const { return static_cast<int>((static_cast<unsigned __int128>(rowMagic_) * static_cast<std::uint32_t>(v)) >> 64); }
 };
+
+extern template class BasicIncrementalPlanner<false>;
+extern template class BasicIncrementalPlanner<true>;
+
+/// The Actor's planner.
+using IncrementalPlanner = BasicIncrementalPlanner<false>;
+/// The same planner counting each plan()'s work (benchmarks and tests).
+using CountingIncrementalPlanner = BasicIncrementalPlanner<true>;
 
 }  // namespace mapcomm
