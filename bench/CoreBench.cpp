@@ -2,6 +2,8 @@
 //   build/bin/mapcomm-bench-core --benchmark_filter=Mars    Scenario 1 (256 x 256), AS
 //   build/bin/mapcomm-bench-core --benchmark_filter=Map1024 the same kind of run on 1024 x 1024
 //   build/bin/mapcomm-bench-core --benchmark_filter=Map4096 on 4096 x 4096, first 1500 steps
+//   build/bin/mapcomm-bench-core --benchmark_filter=PlannerReplay   the planner alone on the inputs
+//                                                           of those runs: expansions and ns each
 //   build/bin/mapcomm-bench-core --benchmark_filter=DecoderHorizon  scenarios/timing, T^S 15..2000
 //   build/bin/mapcomm-bench-core --benchmark_filter=Dense   the dense reference against the
 //                                                           fast decoder on the same work
@@ -12,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -77,14 +80,22 @@ class CpuTimedDecoder : public MapDecoder {
     const std::vector<int>& changed = inner_->update();
     lastUpdateMs = threadCpuMs() - t;
     pendingMs += lastUpdateMs;
+    lastChanged = &changed;
     return changed;
   }
   double projectedMeanAt(int cell) const override { return inner_->projectedMeanAt(cell); }
   int cellCount() const override { return inner_->cellCount(); }
   double pendingMs = 0.0, lastUpdateMs = 0.0;
+  const std::vector<int>* lastChanged = nullptr;  // the cells the last update() changed
 
  private:
   std::unique_ptr<MapDecoder> inner_;
+};
+
+// What the Actor's planner was told in one step: the estimates that changed, then plan(start, goal).
+struct PlannerStep {
+  std::vector<std::pair<int, double>> estimates;
+  Cell start, goal;
 };
 
 // runInProcess's loop (AS) with CPU times per step: the decoder's calls, the Sensor's respond()
@@ -94,7 +105,9 @@ struct CpuTimedRun {
   Percentiles decoder, encoder, planner;
   double firstPlanMs = 0.0;
 };
-CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook) {
+// `trace` (if not null) receives the planner's inputs of every step.
+CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Codebook& codebook,
+                        std::vector<PlannerStep>* trace = nullptr) {
   CpuTimedDecoder* timed = nullptr;
   // The decoder's factorisation of M follows scenario.decoder, as the Sensor's mirror does.
   const MapEstimator::Factorisation factorisation = kalmanFactorisation(scenario.decoder);
@@ -123,6 +136,11 @@ CpuTimedRun runCpuTimed(const Scenario& scenario, const GridMap& map, const Code
     StepRecord record = actor.endStep();
     const double endStep = threadCpuMs() - t;
     record.encoderMs = wallEncoder;
+    if (trace != nullptr) {
+      PlannerStep step{{}, record.actorPosition, record.goal};
+      for (int cell : *timed->lastChanged) step.estimates.emplace_back(cell, timed->projectedMeanAt(cell));
+      trace->push_back(std::move(step));
+    }
     run.result.steps.push_back(record);
     decoderMs.push_back(timed->pendingMs);
     plannerMs.push_back(endStep - timed->lastUpdateMs);
@@ -227,6 +245,81 @@ BENCHMARK(Map1024AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchma
 // 4096 x 4096 (k = 16), the first 1500 Actor steps.
 void Map4096AS(benchmark::State& state) { runScaledMars(state, 16, 1500); }
 BENCHMARK(Map4096AS)->ArgsProduct({{0, 1}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The planner's work per step: the run records what the Actor's planner is told each step (the
+// changed estimates, start and goal), and the same inputs go into a CountingIncrementalPlanner
+// (the product's planner counts nothing), timed with this thread's CPU clock around plan().
+// Expansions: D* Lite's (backward) and the forward pass's region cells; ns per expansion is the
+// plan time over both. The first plan (on the prior) is reported on its own. The replay must give
+// the Actor's moves (checked). `k` 0: the Mars scenario itself, else its map scaled k times.
+void replayPlanner(benchmark::State& state, int k, int maxSteps) {
+  const bool costToGo = state.range(0) != 0;
+  const io::LoadedScenario mars =
+      k == 0 ? io::loadScenario(kMars, {std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra")})
+             : loadScaledMars(k, maxSteps, true, costToGo);
+  std::vector<PlannerStep> trace;
+  runCpuTimed(mars.scenario, mars.map, mars.codebook, &trace);
+  std::vector<double> ms, backward, forward, total;
+  double firstMs = 0.0, sumMs = 0.0, sumExpansions = 0.0;
+  PlannerCounts first;
+  for (auto _ : state) {
+    const Scenario& s = mars.scenario;
+    CountingIncrementalPlanner planner(mars.map.shape(), s.planner, std::min(1.0, std::max(0.0, s.priorMean)));
+    double t = threadCpuMs();
+    planner.plan(s.actor.start, s.actor.goal);
+    firstMs = threadCpuMs() - t;
+    first = planner.lastCounts();
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      for (const auto& [cell, estimate] : trace[i].estimates) planner.setEstimate(cell, estimate);
+      t = threadCpuMs();
+      const PlanResult result = planner.plan(trace[i].start, trace[i].goal);
+      ms.push_back(threadCpuMs() - t);
+      const PlannerCounts& c = planner.lastCounts();
+      backward.push_back(static_cast<double>(c.backward));
+      forward.push_back(static_cast<double>(c.forward));
+      total.push_back(static_cast<double>(c.backward + c.forward));
+      sumMs += ms.back();
+      sumExpansions += total.back();
+      if (i + 1 < trace.size() && result.path.size() > 1 &&
+          mars.map.shape().cellAt(result.path[1]) != trace[i + 1].start)
+        throw std::logic_error("planner replay: step " + std::to_string(i) + " left the Actor's path");
+    }
+  }
+  const Percentiles p = percentiles(ms), b = percentiles(backward), f = percentiles(forward), e = percentiles(total);
+  state.counters["cells"] = mars.map.shape().cellCount();
+  state.counters["steps"] = static_cast<double>(trace.size());
+  state.counters["cpu_planner_p50_ms"] = p.p50;
+  state.counters["cpu_planner_p99_ms"] = p.p99;
+  state.counters["cpu_planner_max_ms"] = *std::max_element(ms.begin(), ms.end());
+  state.counters["backward_p50"] = b.p50;
+  state.counters["backward_p99"] = b.p99;
+  state.counters["forward_p50"] = f.p50;
+  state.counters["forward_p99"] = f.p99;
+  state.counters["expansions_p50"] = e.p50;
+  state.counters["expansions_p99"] = e.p99;
+  state.counters["expansions_max"] = *std::max_element(total.begin(), total.end());
+  state.counters["ns_per_expansion"] = sumExpansions > 0 ? 1e6 * sumMs / sumExpansions : 0.0;
+  // The same ratio over the steps at or above the p99 time: the slow steps' own rate.
+  double slowMs = 0.0, slowExpansions = 0.0;
+  for (std::size_t i = 0; i < ms.size(); ++i)
+    if (ms[i] >= p.p99) {
+      slowMs += ms[i];
+      slowExpansions += total[i];
+    }
+  state.counters["slow_ns_per_expansion"] = slowExpansions > 0 ? 1e6 * slowMs / slowExpansions : 0.0;
+  state.counters["first_plan_ms"] = firstMs;
+  state.counters["first_plan_backward"] = static_cast<double>(first.backward);
+  state.counters["first_plan_forward"] = static_cast<double>(first.forward);
+}
+
+// range(0): 1 for planner.ties: cost-to-go, 0 for the default. Mars 256 x 256, then scaled to
+// 1024 x 1024 (the whole run) and 4096 x 4096 (the first 1500 steps).
+void PlannerReplayMars(benchmark::State& state) { replayPlanner(state, 0, 0); }
+BENCHMARK(PlannerReplayMars)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+void PlannerReplay1024(benchmark::State& state) { replayPlanner(state, 4, 0); }
+BENCHMARK(PlannerReplay1024)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+void PlannerReplay4096(benchmark::State& state) { replayPlanner(state, 16, 1500); }
+BENCHMARK(PlannerReplay4096)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The decoder over the Sensor's horizon (the paper's Scenario 3, scenarios/timing), T^S = range(0):
 // the Actor's decoder time per step, mean and p99. (T^S = 2000 does not fit this scenario: its
