@@ -259,7 +259,7 @@ void replayPlanner(benchmark::State& state, int k, int maxSteps) {
       k == 0 ? io::loadScenario(kMars, {std::string("planner.ties=") + (costToGo ? "cost-to-go" : "dijkstra")})
              : loadScaledMars(k, maxSteps, true, costToGo);
   std::vector<PlannerStep> trace;
-  runCpuTimed(mars.scenario, mars.map, mars.codebook, &trace);
+  runCpuTimed(mars.scenario, mars.map, mars.codebook(), &trace);
   std::vector<double> ms, backward, forward, total;
   double firstMs = 0.0, sumMs = 0.0, sumExpansions = 0.0;
   PlannerCounts first;
@@ -267,7 +267,7 @@ void replayPlanner(benchmark::State& state, int k, int maxSteps) {
     const Scenario& s = mars.scenario;
     CountingIncrementalPlanner planner(mars.map.shape(), s.planner, std::min(1.0, std::max(0.0, s.priorMean)));
     double t = threadCpuMs();
-    planner.plan(s.actor.start, s.actor.goal);
+    planner.plan(s.actors.front().start, s.actors.front().goal);
     firstMs = threadCpuMs() - t;
     first = planner.lastCounts();
     for (std::size_t i = 0; i < trace.size(); ++i) {
