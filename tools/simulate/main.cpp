@@ -84,12 +84,12 @@ int main(int argc, char** argv) {
     bool allReached = true;
     for (io::RunOutput& output : outputs) {
       const RunSummary summary = output.summary;
-      const std::string folder =
-          scenario.isPair() ? outDir : (std::filesystem::path(outDir) / scenario.actors.at(output.actor).id).string();
+      const std::string id = scenario.actors.at(output.actor).id;
+      const std::string folder = scenario.isPair() ? outDir : (std::filesystem::path(outDir) / id).string();
       view::writeRunOutput(folder, loaded.map.shape(), std::move(output));
       allReached = allReached && summary.reachedGoal;
       std::cout << "mapcomm-simulate: " << (interrupted ? "interrupted, " : "") << toString(f) << " seed " << seedValue << ": "
-                << (scenario.isPair() ? std::string() : scenario.actors.at(&output - outputs.data()).id + ": ") << summary.steps
+                << (scenario.isPair() ? std::string() : id + ": ") << summary.steps
                 << " steps, " << (summary.reachedGoal ? "reached the goal" : "did NOT reach the goal") << ", cost "
                 << summary.accumulatedCost << ", bits " << summary.bitsTotal << "; results in " << folder << std::endl;
     }
